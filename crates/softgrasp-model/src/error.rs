@@ -1,0 +1,108 @@
+//! The one error type for bad input: which field, what value, what is allowed.
+
+use thiserror::Error;
+
+/// Bad input to the model: a field, the value it had and what is allowed.
+///
+/// Displays as one line, e.g.
+/// `contacts[1].phi0_deg = 190: must be in (0, 180)`.
+///
+/// When there is no single value to show (a missing field, a parse error),
+/// `value` is empty and the line reads `field: allowed`.
+#[derive(Clone, Debug, PartialEq, Eq, Error)]
+#[error("{}", self.line())]
+pub struct InputError {
+    /// Path of the offending field, e.g. `contacts[1].phi0_deg`.
+    pub field: String,
+    /// The value as the user gave it (or as the model computed it).
+    pub value: String,
+    /// What is allowed, or why the value does not work.
+    pub allowed: String,
+}
+
+impl InputError {
+    /// A new error for `field` with `value` and what is `allowed`.
+    #[must_use]
+    pub fn new(field: impl Into<String>, value: impl ToString, allowed: impl Into<String>) -> Self {
+        Self {
+            field: field.into(),
+            value: value.to_string(),
+            allowed: allowed.into(),
+        }
+    }
+
+    /// The one-line message.
+    #[must_use]
+    pub fn line(&self) -> String {
+        match (self.field.is_empty(), self.value.is_empty()) {
+            (true, _) => self.allowed.clone(),
+            (false, true) => format!("{}: {}", self.field, self.allowed),
+            (false, false) => format!("{} = {}: {}", self.field, self.value, self.allowed),
+        }
+    }
+
+    /// The same error with its field placed under `prefix`
+    /// (`"contacts[1]"` + `"phi0_deg"` gives `"contacts[1].phi0_deg"`).
+    #[must_use]
+    pub fn within(mut self, prefix: &str) -> Self {
+        if prefix.is_empty() {
+            return self;
+        }
+        self.field = if self.field.is_empty() {
+            prefix.to_string()
+        } else if self.field.starts_with('[') {
+            format!("{prefix}{}", self.field)
+        } else {
+            format!("{prefix}.{}", self.field)
+        };
+        self
+    }
+}
+
+/// Formats a number for an error message: short, and exact enough to find it
+/// in the input again.
+#[must_use]
+pub fn show(x: f64) -> String {
+    if x.is_finite() {
+        let s = format!("{x}");
+        if s.len() > 12 { format!("{x:.6e}") } else { s }
+    } else {
+        format!("{x}")
+    }
+}
+
+/// `Ok(x)` if `x` is finite and strictly positive.
+pub(crate) fn positive(field: &str, x: f64) -> Result<f64, InputError> {
+    if x.is_finite() && x > 0.0 {
+        Ok(x)
+    } else {
+        Err(InputError::new(
+            field,
+            show(x),
+            "must be a finite number > 0",
+        ))
+    }
+}
+
+/// `Ok(x)` if `x` is finite.
+pub(crate) fn finite(field: &str, x: f64) -> Result<f64, InputError> {
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(InputError::new(field, show(x), "must be a finite number"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn displays_field_value_and_rule_on_one_line() {
+        let e = InputError::new("phi0_deg", 190, "must be in (0, 180)").within("contacts[1]");
+        assert_eq!(
+            e.to_string(),
+            "contacts[1].phi0_deg = 190: must be in (0, 180)"
+        );
+    }
+}

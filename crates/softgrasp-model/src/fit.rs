@@ -1,0 +1,149 @@
+//! Appendix B: least-squares fit of the stiffness coefficients k_r and k_φ
+//! of (13)–(14) from measured forces.
+//!
+//! Both laws are linear in their coefficient, F_r = k_r x_r with x_r = π δ_r²
+//! and F_φ = k_φ x_φ with x_φ = (2/3) π r³ δ_φ / (φ (π − φ) (r − δ_r)), so
+//! each fit is a least-squares line through the origin: k = Σ x F / Σ x².
+
+use crate::error::{InputError, positive, show};
+use crate::fingertip::Fingertip;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// One measurement: a deformation state and the forces measured there.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Sample {
+    /// δ_r [mm].
+    pub delta_r: f64,
+    /// φ [rad].
+    pub phi: f64,
+    /// δ_φ [rad].
+    pub delta_phi: f64,
+    /// Measured F_r [N].
+    pub f_r: f64,
+    /// Measured F_φ [N].
+    pub f_phi: f64,
+}
+
+/// The fitted coefficient of one law with its goodness of fit.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LineFit {
+    /// The coefficient [N/mm²].
+    pub k: f64,
+    /// Root-mean-square residual [N].
+    pub rms: f64,
+    /// Coefficient of determination, 1 − SS_res / SS_tot with SS_tot about
+    /// the mean force (can be negative for a poor fit through the origin).
+    pub r2: f64,
+}
+
+/// The result of the Appendix B fit.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StiffnessFit {
+    /// k_r of (13).
+    pub radial: LineFit,
+    /// k_φ of (14).
+    pub shear: LineFit,
+    /// Number of samples used.
+    pub samples: usize,
+}
+
+impl StiffnessFit {
+    /// The fitted fingertip of radius `radius` [mm].
+    #[must_use]
+    pub fn fingertip(&self, radius: f64) -> Fingertip {
+        Fingertip {
+            radius,
+            k_r: self.radial.k,
+            k_phi: self.shear.k,
+        }
+    }
+}
+
+fn line_fit(xy: &[(f64, f64)], what: &str) -> Result<LineFit, InputError> {
+    let sxx: f64 = xy.iter().map(|(x, _)| x * x).sum();
+    let sxy: f64 = xy.iter().map(|(x, y)| x * y).sum();
+    if !(sxx > 0.0) || !sxx.is_finite() {
+        return Err(InputError::new(
+            what,
+            "",
+            "the samples carry no information: every regressor is zero",
+        ));
+    }
+    let k = sxy / sxx;
+    let n = xy.len() as f64;
+    let mean = xy.iter().map(|(_, y)| y).sum::<f64>() / n;
+    let ss_res: f64 = xy.iter().map(|(x, y)| (y - k * x).powi(2)).sum();
+    let ss_tot: f64 = xy.iter().map(|(_, y)| (y - mean).powi(2)).sum();
+    let r2 = if ss_tot > 0.0 {
+        1.0 - ss_res / ss_tot
+    } else if ss_res == 0.0 {
+        1.0
+    } else {
+        0.0
+    };
+    Ok(LineFit {
+        k,
+        rms: (ss_res / n).sqrt(),
+        r2,
+    })
+}
+
+/// Fits k_r and k_φ to `samples` for a fingertip of radius `radius` [mm].
+/// Each sample must have 0 < δ_r < r and 0 < φ < π; errors name the sample.
+pub fn fit_stiffness(samples: &[Sample], radius: f64) -> Result<StiffnessFit, InputError> {
+    positive("radius", radius)?;
+    if samples.is_empty() {
+        return Err(InputError::new("data", "", "holds no samples"));
+    }
+    let shape = Fingertip {
+        radius,
+        k_r: 1.0,
+        k_phi: 1.0,
+    };
+    let mut radial = Vec::with_capacity(samples.len());
+    let mut shear = Vec::with_capacity(samples.len());
+    for (i, s) in samples.iter().enumerate() {
+        let at = |f: &str| format!("data[{i}].{f}");
+        for (name, v) in [
+            ("delta_r", s.delta_r),
+            ("phi", s.phi),
+            ("delta_phi", s.delta_phi),
+            ("F_r", s.f_r),
+            ("F_phi", s.f_phi),
+        ] {
+            if !v.is_finite() {
+                return Err(InputError::new(
+                    at(name),
+                    show(v),
+                    "must be a finite number",
+                ));
+            }
+        }
+        if !(s.delta_r > 0.0 && s.delta_r < radius) {
+            return Err(InputError::new(
+                at("delta_r"),
+                show(s.delta_r),
+                format!("must be in (0, {}) mm", show(radius)),
+            ));
+        }
+        if !(s.phi > 0.0 && s.phi < PI) {
+            return Err(InputError::new(
+                at("phi"),
+                show(s.phi.to_degrees()),
+                "must be in (0, 180) deg",
+            ));
+        }
+        radial.push((PI * s.delta_r * s.delta_r, s.f_r));
+        // x_φ is (14) with k_φ = 1; the domain was checked above.
+        let x = shape
+            .shear_force(s.delta_r, s.phi, s.delta_phi)
+            .unwrap_or(0.0);
+        shear.push((x, s.f_phi));
+    }
+    Ok(StiffnessFit {
+        radial: line_fit(&radial, "k_r")?,
+        shear: line_fit(&shear, "k_phi")?,
+        samples: samples.len(),
+    })
+}

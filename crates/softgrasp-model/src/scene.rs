@@ -1,0 +1,627 @@
+//! Scene files: the public JSON schema, its validation, and the paper's
+//! examples as presets.
+//!
+//! Units in a scene file: mm, N, kg, N/mm², degrees; inertia in kg·mm².
+//!
+//! ```json
+//! {
+//!   "name": "example-1",
+//!   "finger": {"radius": 10.0, "k_r": 0.377, "k_phi": 0.166},
+//!   "object": {"mass": 0.3, "height": 120.0, "width": 100.0},
+//!   "contacts": [
+//!     {"l": 50.0, "h": 50.0, "phi0_deg": 90.0, "delta_r0": 2.0, "delta_phi0_deg": 10.0},
+//!     {"l": -50.0, "h": 50.0, "phi0_deg": 90.0, "delta_r0": 2.0, "delta_phi0_deg": -10.0}
+//!   ]
+//! }
+//! ```
+//!
+//! | field | meaning | allowed |
+//! |---|---|---|
+//! | `name` | label for reports | optional string |
+//! | `finger` | fingertip `{radius, k_r, k_phi}` [mm, N/mm², N/mm²] | each > 0; optional if every contact has its own |
+//! | `object.mass` | m [kg] | > 0 |
+//! | `object.height` | extent along y [mm]; top and bottom faces at ±height/2 | > 0; required without `polygon` |
+//! | `object.width` | extent along x [mm] | > 0; must equal the sum of the h of the faces at 0° and 180° |
+//! | `object.polygon` | CCW vertices `[[x, y], …]` [mm] relative to the COM, replacing the rectangle | strictly convex, COM inside |
+//! | `object.inertia` | about the COM [kg·mm²] | > 0; default: uniform density over the shape |
+//! | `contacts[i].l` | offset along the face tangent t = k × n [mm] | inside the face |
+//! | `contacts[i].h` | distance of the face from the COM [mm] | > 0, and the face's actual distance |
+//! | `contacts[i].phi0_deg` | φ(0) [deg] | in (0, 180) |
+//! | `contacts[i].delta_r0` | δ_r(0) [mm] | in [0, r) |
+//! | `contacts[i].delta_phi0_deg` | δ_φ(0) [deg] | in (−180, 180) |
+//! | `contacts[i].face_deg` | direction of the face's outward normal at θ = 0 [deg] | default 0 for the first contact, 180 for the second; required for more |
+//! | `contacts[i].finger` | this contact's own fingertip | as `finger` |
+//! | `contacts[i].mu` | friction coefficient μ | ≥ 0 |
+//!
+//! Without a polygon the object is a rectangle: its faces at 0° and 180° lie
+//! at the h of the contacts on them (if only one of them carries contacts
+//! and `width` is absent, the rectangle is symmetric about the COM), its top
+//! and bottom at ±height/2. Unknown fields are errors.
+
+use crate::contact::ContactSetup;
+use crate::error::{InputError, finite, positive, show};
+use crate::fingertip::Fingertip;
+use crate::grasp::Grasp;
+use crate::vec2::Vec2;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// A scene file as written: the public schema.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneFile {
+    /// A label for reports.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// The fingertip shared by the contacts that do not name their own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub finger: Option<Fingertip>,
+    /// The grasped object.
+    pub object: ObjectSpec,
+    /// The contacts, at least one.
+    pub contacts: Vec<ContactSpec>,
+}
+
+/// The object of a scene file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectSpec {
+    /// m [kg].
+    pub mass: f64,
+    /// Extent along y [mm].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub height: Option<f64>,
+    /// Extent along x [mm].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub width: Option<f64>,
+    /// CCW vertices relative to the COM [mm].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub polygon: Option<Vec<[f64; 2]>>,
+    /// Moment of inertia about the COM [kg·mm²].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inertia: Option<f64>,
+}
+
+/// One contact of a scene file (degrees and mm).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactSpec {
+    /// l [mm].
+    pub l: f64,
+    /// h [mm].
+    pub h: f64,
+    /// φ(0) [deg].
+    pub phi0_deg: f64,
+    /// δ_r(0) [mm].
+    pub delta_r0: f64,
+    /// δ_φ(0) [deg].
+    pub delta_phi0_deg: f64,
+    /// Direction of the face's outward normal [deg].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub face_deg: Option<f64>,
+    /// This contact's own fingertip.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub finger: Option<Fingertip>,
+    /// Friction coefficient μ.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mu: Option<f64>,
+}
+
+/// A validated scene: the object as a polygon and the contacts in model units.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Scene {
+    /// Label.
+    pub name: String,
+    /// Object mass m [kg].
+    pub mass: f64,
+    /// Moment of inertia about the COM [kg·mm²].
+    pub inertia: f64,
+    /// Object outline, CCW, COM at the origin [mm].
+    pub polygon: Vec<Vec2>,
+    /// Contacts in model units (rad, mm).
+    pub contacts: Vec<ContactSetup>,
+    /// For each contact, the polygon edge it lies on (edge k runs from
+    /// vertex k to vertex k + 1).
+    pub contact_edges: Vec<usize>,
+    /// The file the scene came from.
+    pub spec: SceneFile,
+    grasp: Grasp,
+}
+
+/// The paper's examples 1–3 (section IV), as scene files.
+///
+/// Example 3's mass is not printed in the paper; it takes example 1's 0.3 kg.
+pub const PRESETS: [(&str, &str); 3] = [
+    ("ex1", include_str!("../scenes/ex1.json")),
+    ("ex2", include_str!("../scenes/ex2.json")),
+    ("ex3", include_str!("../scenes/ex3.json")),
+];
+
+/// Relative tolerance for "equal" lengths typed in a file (a width against
+/// two h, a contact's h against its edge).
+const LENGTH_TOL: f64 = 1e-9;
+/// Tolerance for a polygon edge's normal against `face_deg` [rad]: vertices
+/// typed to ~9 digits give normals good to ~1e-9 rad.
+const ANGLE_TOL: f64 = 1e-7;
+
+impl Scene {
+    /// Parses and validates scene JSON. The error names the field.
+    pub fn from_json(text: &str) -> Result<Self, InputError> {
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let spec: SceneFile = serde_path_to_error::deserialize(de).map_err(json_error)?;
+        Self::from_spec(spec)
+    }
+
+    /// Reads, parses and validates a scene file.
+    pub fn load(path: &Path) -> Result<Self, InputError> {
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            InputError::new("--scene", path.display(), format!("cannot be read: {e}"))
+        })?;
+        Self::from_json(&text)
+    }
+
+    /// One of the [`PRESETS`] by name (`ex1`, `ex2`, `ex3`).
+    pub fn preset(name: &str) -> Result<Self, InputError> {
+        let names: Vec<&str> = PRESETS.iter().map(|p| p.0).collect();
+        let text = PRESETS
+            .iter()
+            .find(|p| p.0 == name)
+            .map(|p| p.1)
+            .ok_or_else(|| {
+                InputError::new(
+                    "--preset",
+                    name,
+                    format!("must be one of {}", names.join(", ")),
+                )
+            })?;
+        Self::from_json(text)
+    }
+
+    /// The closed-form grasp of this scene.
+    #[must_use]
+    pub fn grasp(&self) -> &Grasp {
+        &self.grasp
+    }
+
+    /// Validates a parsed scene file.
+    pub fn from_spec(spec: SceneFile) -> Result<Self, InputError> {
+        if let Some(f) = &spec.finger {
+            f.validate().map_err(|e| e.within("finger"))?;
+        }
+        let obj = &spec.object;
+        positive("object.mass", obj.mass)?;
+        if spec.contacts.is_empty() {
+            return Err(InputError::new(
+                "contacts",
+                "[]",
+                "must hold at least one contact",
+            ));
+        }
+        let mut setups = Vec::with_capacity(spec.contacts.len());
+        for (i, c) in spec.contacts.iter().enumerate() {
+            let at = format!("contacts[{i}]");
+            setups.push(contact_setup(&spec, i, c).map_err(|e| e.within(&at))?);
+        }
+        let (polygon, edges) = match &obj.polygon {
+            None => rectangle(obj, &mut setups)?,
+            Some(v) => polygon(obj, v, &mut setups)?,
+        };
+        let inertia = match obj.inertia {
+            Some(i) => positive("object.inertia", i)?,
+            None => uniform_inertia(&polygon, obj.mass),
+        };
+        let grasp = Grasp::new(&setups)?;
+        Ok(Scene {
+            name: spec.name.clone().unwrap_or_else(|| "scene".to_string()),
+            mass: obj.mass,
+            inertia,
+            polygon,
+            contacts: setups,
+            contact_edges: edges,
+            spec,
+            grasp,
+        })
+    }
+}
+
+fn json_error(e: serde_path_to_error::Error<serde_json::Error>) -> InputError {
+    let path = e.path().to_string();
+    let inner = e.inner();
+    let msg = inner.to_string();
+    let line = format!("line {}, column {}", inner.line(), inner.column());
+    let msg = msg.split(" at line ").next().unwrap_or(&msg).to_string();
+    match inner.classify() {
+        serde_json::error::Category::Syntax
+        | serde_json::error::Category::Eof
+        | serde_json::error::Category::Io => {
+            InputError::new("scene", "", format!("not valid JSON ({line}): {msg}"))
+        }
+        serde_json::error::Category::Data => {
+            if let Some(rest) = msg.strip_prefix("missing field `") {
+                let name = rest.split('`').next().unwrap_or("");
+                let field = if path == "." || path.is_empty() {
+                    name.to_string()
+                } else {
+                    format!("{path}.{name}")
+                };
+                InputError::new(field, "", "missing: this field is required")
+            } else if msg.starts_with("unknown field") {
+                InputError::new(path, "", format!("{msg} ({line})"))
+            } else {
+                let field = if path == "." {
+                    "scene".to_string()
+                } else {
+                    path
+                };
+                InputError::new(field, "", format!("{msg} ({line})"))
+            }
+        }
+    }
+}
+
+fn contact_setup(spec: &SceneFile, i: usize, c: &ContactSpec) -> Result<ContactSetup, InputError> {
+    let fingertip = match (&c.finger, &spec.finger) {
+        (Some(f), _) => {
+            f.validate().map_err(|e| e.within("finger"))?;
+            *f
+        }
+        (None, Some(f)) => *f,
+        (None, None) => {
+            return Err(InputError::new(
+                "finger",
+                "",
+                "missing: give a top-level \"finger\" or one for this contact",
+            ));
+        }
+    };
+    finite("l", c.l)?;
+    positive("h", c.h)?;
+    finite("phi0_deg", c.phi0_deg)?;
+    if !(c.phi0_deg > 0.0 && c.phi0_deg < 180.0) {
+        return Err(InputError::new(
+            "phi0_deg",
+            show(c.phi0_deg),
+            "must be in (0, 180)",
+        ));
+    }
+    finite("delta_r0", c.delta_r0)?;
+    let r = fingertip.radius;
+    if !(c.delta_r0 >= 0.0 && c.delta_r0 < r) {
+        return Err(InputError::new(
+            "delta_r0",
+            show(c.delta_r0),
+            format!("must be in [0, {}) mm, the fingertip radius", show(r)),
+        ));
+    }
+    finite("delta_phi0_deg", c.delta_phi0_deg)?;
+    if c.delta_phi0_deg.abs() >= 180.0 {
+        return Err(InputError::new(
+            "delta_phi0_deg",
+            show(c.delta_phi0_deg),
+            "must be in (-180, 180)",
+        ));
+    }
+    let face_deg = match (c.face_deg, i) {
+        (Some(d), _) => finite("face_deg", d)?,
+        (None, 0) => 0.0,
+        (None, 1) => 180.0,
+        (None, _) => {
+            return Err(InputError::new(
+                "face_deg",
+                "",
+                "missing: required for the third and later contacts",
+            ));
+        }
+    };
+    if let Some(mu) = c.mu {
+        if !(mu.is_finite() && mu >= 0.0) {
+            return Err(InputError::new(
+                "mu",
+                show(mu),
+                "must be a finite number >= 0",
+            ));
+        }
+    }
+    Ok(ContactSetup {
+        fingertip,
+        l: c.l,
+        h: c.h,
+        phi0: c.phi0_deg.to_radians(),
+        delta_r0: c.delta_r0,
+        delta_phi0: c.delta_phi0_deg.to_radians(),
+        face_angle: face_deg.rem_euclid(360.0).to_radians(),
+        face_extent: None,
+        mu: c.mu,
+    })
+}
+
+fn same_length(a: f64, b: f64) -> bool {
+    (a - b).abs() <= LENGTH_TOL * a.abs().max(b.abs()).max(1.0)
+}
+
+/// The rectangle of a scene without a polygon; sets each contact's face
+/// extent and returns the outline and each contact's edge.
+fn rectangle(
+    obj: &ObjectSpec,
+    setups: &mut [ContactSetup],
+) -> Result<(Vec<Vec2>, Vec<usize>), InputError> {
+    let height = match obj.height {
+        Some(h) => positive("object.height", h)?,
+        None => {
+            return Err(InputError::new(
+                "object.height",
+                "",
+                "missing: required unless object.polygon is given",
+            ));
+        }
+    };
+    if let Some(w) = obj.width {
+        positive("object.width", w)?;
+    }
+    // Face index k: outward normal at 90k degrees; 0 right, 1 top, 2 left, 3 bottom.
+    let mut faces = Vec::with_capacity(setups.len());
+    for (i, s) in setups.iter().enumerate() {
+        let deg = s.face_angle.to_degrees();
+        let k = (deg / 90.0).round();
+        if (deg - 90.0 * k).abs() > 1e-9 {
+            return Err(InputError::new(
+                format!("contacts[{i}].face_deg"),
+                show(deg),
+                "a rectangle object has faces at 0, 90, 180 and 270 deg; give object.polygon for others",
+            ));
+        }
+        faces.push((k as usize) % 4);
+    }
+    let side_h = |face: usize| -> Result<Option<f64>, InputError> {
+        let mut found: Option<(usize, f64)> = None;
+        for (i, (s, &f)) in setups.iter().zip(&faces).enumerate() {
+            if f != face {
+                continue;
+            }
+            match found {
+                None => found = Some((i, s.h)),
+                Some((j, h)) if !same_length(h, s.h) => {
+                    return Err(InputError::new(
+                        format!("contacts[{i}].h"),
+                        show(s.h),
+                        format!(
+                            "contacts on one face of a rectangle share its h, and contacts[{j}].h = {}",
+                            show(h)
+                        ),
+                    ));
+                }
+                _ => {}
+            }
+        }
+        Ok(found.map(|f| f.1))
+    };
+    let (h_right, h_left) = match (side_h(0)?, side_h(2)?, obj.width) {
+        (Some(r), Some(l), Some(w)) => {
+            if !same_length(w, r + l) {
+                return Err(InputError::new(
+                    "object.width",
+                    show(w),
+                    format!(
+                        "must equal the sum of the h of the faces at 0 and 180 deg, {} mm",
+                        show(r + l)
+                    ),
+                ));
+            }
+            (r, l)
+        }
+        (Some(r), Some(l), None) => (r, l),
+        (Some(r), None, Some(w)) | (None, Some(r), Some(w)) if w <= r => {
+            return Err(InputError::new(
+                "object.width",
+                show(w),
+                format!(
+                    "must exceed the h of the one side face in contact, {} mm",
+                    show(r)
+                ),
+            ));
+        }
+        (Some(r), None, Some(w)) => (r, w - r),
+        (None, Some(l), Some(w)) => (w - l, l),
+        (Some(r), None, None) => (r, r),
+        (None, Some(l), None) => (l, l),
+        (None, None, Some(w)) => (w / 2.0, w / 2.0),
+        (None, None, None) => {
+            return Err(InputError::new(
+                "object.width",
+                "",
+                "missing: required when no contact lies on the faces at 0 or 180 deg",
+            ));
+        }
+    };
+    let (x0, x1, y) = (-h_left, h_right, height / 2.0);
+    let polygon = vec![
+        Vec2::new(x1, -y),
+        Vec2::new(x1, y),
+        Vec2::new(x0, y),
+        Vec2::new(x0, -y),
+    ];
+    finish_contacts(&polygon, &faces, setups)?;
+    Ok((polygon, faces))
+}
+
+/// Checks that each contact's h is its edge's distance and `l` lies on the
+/// edge; sets the face extents.
+fn finish_contacts(
+    polygon: &[Vec2],
+    edges: &[usize],
+    setups: &mut [ContactSetup],
+) -> Result<(), InputError> {
+    for (i, (s, &e)) in setups.iter_mut().zip(edges).enumerate() {
+        let (a, b) = (polygon[e], polygon[(e + 1) % polygon.len()]);
+        let d = b - a;
+        let t = d * (1.0 / d.norm());
+        let n = Vec2::new(t.y, -t.x);
+        let dist = a.dot(n);
+        if !same_length(dist, s.h) {
+            return Err(InputError::new(
+                format!("contacts[{i}].h"),
+                show(s.h),
+                format!(
+                    "its face (outward normal at {} deg) lies {} mm from the COM",
+                    show(n.angle().to_degrees().rem_euclid(360.0)),
+                    show(dist)
+                ),
+            ));
+        }
+        let (s_a, s_b) = (a.dot(t), b.dot(t));
+        if !(s.l > s_a && s.l < s_b) {
+            return Err(InputError::new(
+                format!("contacts[{i}].l"),
+                show(s.l),
+                format!(
+                    "must lie inside its face, which spans ({}, {}) mm along the face",
+                    show(s_a),
+                    show(s_b)
+                ),
+            ));
+        }
+        s.face_extent = Some((s_a, s_b));
+    }
+    Ok(())
+}
+
+fn polygon(
+    obj: &ObjectSpec,
+    raw: &[[f64; 2]],
+    setups: &mut [ContactSetup],
+) -> Result<(Vec<Vec2>, Vec<usize>), InputError> {
+    let n = raw.len();
+    if n < 3 {
+        return Err(InputError::new(
+            "object.polygon",
+            format!("{n} vertices"),
+            "needs at least 3 vertices",
+        ));
+    }
+    let mut v = Vec::with_capacity(n);
+    for (i, p) in raw.iter().enumerate() {
+        finite(&format!("object.polygon[{i}][0]"), p[0])?;
+        finite(&format!("object.polygon[{i}][1]"), p[1])?;
+        v.push(Vec2::new(p[0], p[1]));
+    }
+    let scale = v.iter().map(|p| p.norm()).fold(0.0, f64::max).max(1e-300);
+    let mut turning = 0.0;
+    for i in 0..n {
+        let (a, b, c) = (v[i], v[(i + 1) % n], v[(i + 2) % n]);
+        let (e1, e2) = (b - a, c - b);
+        if e1.norm() <= 1e-12 * scale {
+            return Err(InputError::new(
+                format!("object.polygon[{}]", (i + 1) % n),
+                format!("[{}, {}]", show(b.x), show(b.y)),
+                format!("repeats vertex {i}"),
+            ));
+        }
+        let cross = e1.cross(e2);
+        if cross <= 1e-12 * scale * scale {
+            let why = if v.windows(2).map(|w| w[0].cross(w[1])).sum::<f64>() + v[n - 1].cross(v[0])
+                < 0.0
+            {
+                "the polygon is clockwise or not convex: list its vertices counter-clockwise, convex, no three in a line"
+            } else {
+                "the polygon is not strictly convex here: every turn must be to the left, no three vertices in a line"
+            };
+            return Err(InputError::new(
+                format!("object.polygon[{}]", (i + 1) % n),
+                format!("[{}, {}]", show(b.x), show(b.y)),
+                why,
+            ));
+        }
+        turning += cross.atan2(e1.dot(e2));
+    }
+    if (turning - std::f64::consts::TAU).abs() > 1e-6 {
+        return Err(InputError::new(
+            "object.polygon",
+            format!("{n} vertices"),
+            "winds around more than once: list the vertices of a convex polygon once, counter-clockwise",
+        ));
+    }
+    for i in 0..n {
+        let (a, b) = (v[i], v[(i + 1) % n]);
+        if a.cross(b) <= 0.0 {
+            return Err(InputError::new(
+                "object.polygon",
+                format!("{n} vertices"),
+                "must contain the COM, the origin, strictly inside",
+            ));
+        }
+    }
+    let (xmin, xmax) = v.iter().fold((f64::MAX, f64::MIN), |(lo, hi), p| {
+        (lo.min(p.x), hi.max(p.x))
+    });
+    let (ymin, ymax) = v.iter().fold((f64::MAX, f64::MIN), |(lo, hi), p| {
+        (lo.min(p.y), hi.max(p.y))
+    });
+    if let Some(h) = obj.height {
+        positive("object.height", h)?;
+        if !same_length(h, ymax - ymin) {
+            return Err(InputError::new(
+                "object.height",
+                show(h),
+                format!("must match the polygon's height, {} mm", show(ymax - ymin)),
+            ));
+        }
+    }
+    if let Some(w) = obj.width {
+        positive("object.width", w)?;
+        if !same_length(w, xmax - xmin) {
+            return Err(InputError::new(
+                "object.width",
+                show(w),
+                format!("must match the polygon's width, {} mm", show(xmax - xmin)),
+            ));
+        }
+    }
+    let normals: Vec<f64> = (0..n)
+        .map(|i| {
+            let d = v[(i + 1) % n] - v[i];
+            Vec2::new(d.y, -d.x).angle()
+        })
+        .collect();
+    let mut edges = Vec::with_capacity(setups.len());
+    for (i, s) in setups.iter().enumerate() {
+        let found = normals
+            .iter()
+            .position(|&a| crate::world::wrap_pi(a - s.face_angle).abs() <= ANGLE_TOL);
+        match found {
+            Some(e) => edges.push(e),
+            None => {
+                let list: Vec<String> = normals
+                    .iter()
+                    .map(|a| show(a.to_degrees().rem_euclid(360.0)))
+                    .collect();
+                return Err(InputError::new(
+                    format!("contacts[{i}].face_deg"),
+                    show(s.face_angle.to_degrees()),
+                    format!(
+                        "no edge of object.polygon has this outward normal; its edges' normals are at [{}] deg",
+                        list.join(", ")
+                    ),
+                ));
+            }
+        }
+    }
+    finish_contacts(&v, &edges, setups)?;
+    Ok((v, edges))
+}
+
+/// Moment of inertia about the origin [kg·mm²] of a polygon of uniform
+/// density and total mass `mass` [kg] (the centroid's inertia plus m d²).
+#[must_use]
+pub fn uniform_inertia(polygon: &[Vec2], mass: f64) -> f64 {
+    let n = polygon.len();
+    let (mut area2, mut j) = (0.0, 0.0);
+    for i in 0..n {
+        let (a, b) = (polygon[i], polygon[(i + 1) % n]);
+        let c = a.cross(b);
+        area2 += c;
+        j += c * (a.dot(a) + a.dot(b) + b.dot(b));
+    }
+    // J = Σ c (a² + a·b + b²) / 12 is the second moment of area about the
+    // origin; the area is Σ c / 2, so the density is m / area.
+    mass * (j / 12.0) / (area2 / 2.0)
+}

@@ -1,0 +1,277 @@
+//! The paper's stability results evaluated on a grasp: Lemma 1 ((41)–(46)),
+//! Lemma 2, Theorem 2 ((51)–(54)) and the moment stability (5) itself, plus
+//! the hard-finger Theorem 1 with the same forces.
+//!
+//! Conditions that must hold "for all θ in the valid range" are evaluated on
+//! [`SAMPLES`] interior points of the range (the range itself is solved
+//! exactly, see [`SoftContact::valid_range`](crate::SoftContact::valid_range)).
+
+use crate::contact::{SoftContact, ValidRange};
+use crate::grasp::Grasp;
+use crate::hard::{
+    self, Condition10Evidence, Condition12Evidence, EquilibriumResidual, FrictionConeEvidence,
+    Theorem1Evidence,
+};
+use crate::verdict::Verdict;
+use serde::{Deserialize, Serialize};
+
+/// Number of interior points on which range-wide conditions are evaluated.
+pub const SAMPLES: usize = 2001;
+
+/// The interior sample points of a range: midpoints of `n` equal cells.
+#[must_use]
+pub fn interior_samples(range: &ValidRange, n: usize) -> Vec<f64> {
+    let (lo, w) = (range.lo.theta, range.width());
+    (0..n)
+        .map(|k| lo + w * (k as f64 + 0.5) / n as f64)
+        .collect()
+}
+
+/// Evidence for Lemma 1 at one contact.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Lemma1Evidence {
+    /// The largest d/dθ of the contact's M_r term over the range [N·mm/rad]; ≤ 0 required.
+    pub max_dmoment_r: f64,
+    /// Where it is attained [rad].
+    pub at_theta: f64,
+    /// g(θ_u) of (44), or of (46) when (r + h)/L > 1.
+    pub g_upper: f64,
+    /// g(θ_l) of (45).
+    pub g_lower: f64,
+    /// (r + h)/L, which selects (44) or (46).
+    pub q: f64,
+}
+
+/// Lemma 1 at one contact: dM_r,i/dθ ≤ 0 on the range, and the boundary
+/// values (44)–(46) of g.
+#[must_use]
+pub fn lemma1(contact: &SoftContact, range: &ValidRange) -> Verdict<Lemma1Evidence> {
+    let st = contact.setup();
+    let (r, h, l) = (st.fingertip.radius, st.h, contact.big_l());
+    let q = (r + h) / l;
+    let g_at_cos = |c: f64| {
+        let q6 = q / 6.0;
+        (c - q6).powi(2) - q6 * q6 - 2.0 / 3.0
+    };
+    let g_upper = g_at_cos(q.min(1.0));
+    let g_lower = g_at_cos(h / l);
+    let (mut worst, mut at) = (f64::NEG_INFINITY, 0.0);
+    for t in interior_samples(range, SAMPLES) {
+        let d = contact.dmoment_r_dtheta(t);
+        if d > worst {
+            worst = d;
+            at = t;
+        }
+    }
+    Verdict::from_bool(
+        worst <= 0.0 && g_upper <= 0.0 && g_lower < 0.0,
+        Lemma1Evidence {
+            max_dmoment_r: worst,
+            at_theta: at,
+            g_upper,
+            g_lower,
+            q,
+        },
+    )
+}
+
+/// Evidence for Lemma 2 at one contact.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Lemma2Evidence {
+    /// The smallest dδ_φ/dθ = h / r_a over the range; > 0 required.
+    pub min_ddelta_phi: f64,
+    /// The smallest dφ/dθ = 1 + h / r_a over the range; > 0 required.
+    pub min_dphi: f64,
+}
+
+/// Lemma 2 at one contact: Δφ and Δδ_φ increase monotonically with θ.
+#[must_use]
+pub fn lemma2(contact: &SoftContact, range: &ValidRange) -> Verdict<Lemma2Evidence> {
+    let (mut min_dd, mut min_d) = (f64::INFINITY, f64::INFINITY);
+    for t in interior_samples(range, SAMPLES) {
+        let s = contact.state(t);
+        min_dd = min_dd.min(contact.ddelta_phi_dtheta(&s).unwrap_or(f64::NEG_INFINITY));
+        min_d = min_d.min(contact.dphi_dtheta(&s).unwrap_or(f64::NEG_INFINITY));
+    }
+    Verdict::from_bool(
+        min_dd > 0.0 && min_d > 0.0,
+        Lemma2Evidence {
+            min_ddelta_phi: min_dd,
+            min_dphi: min_d,
+        },
+    )
+}
+
+/// Evidence for Theorem 2's condition (51) at one contact.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Theorem2Evidence {
+    /// The smallest left-hand side of (51) over the range [rad²·mm]; > 0 required.
+    pub min_lhs: f64,
+    /// Where it is attained [rad].
+    pub at_theta: f64,
+    /// The left-hand side of (51) at θ = 0.
+    pub lhs_at_zero: f64,
+}
+
+/// (51) at one contact over the range.
+#[must_use]
+pub fn theorem2_condition(contact: &SoftContact, range: &ValidRange) -> Verdict<Theorem2Evidence> {
+    let (mut worst, mut at) = (f64::INFINITY, 0.0);
+    for t in interior_samples(range, SAMPLES) {
+        let v = contact
+            .theorem2_lhs(&contact.state(t))
+            .unwrap_or(f64::NEG_INFINITY);
+        if v < worst {
+            worst = v;
+            at = t;
+        }
+    }
+    let at_zero = contact
+        .theorem2_lhs(&contact.state(0.0))
+        .unwrap_or(f64::NEG_INFINITY);
+    Verdict::from_bool(
+        worst > 0.0,
+        Theorem2Evidence {
+            min_lhs: worst,
+            at_theta: at,
+            lhs_at_zero: at_zero,
+        },
+    )
+}
+
+/// Evidence for the moment stability (5) over the range.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MomentStabilityEvidence {
+    /// The largest M(θ)/θ over the sampled range [N·mm/rad]; (5) needs < 0.
+    pub max_m_over_theta: f64,
+    /// Where it is attained [rad].
+    pub at_theta: f64,
+    /// M(0) [N·mm]; a grasp with M(0) ≠ 0 is not in equilibrium.
+    pub m_at_zero: f64,
+}
+
+/// The moment stability (5), M(θ) θ < 0, over the sampled valid range.
+#[must_use]
+pub fn moment_stability(grasp: &Grasp) -> Verdict<MomentStabilityEvidence> {
+    let range = grasp.valid_range();
+    let (mut worst, mut at) = (f64::NEG_INFINITY, 0.0);
+    for t in interior_samples(&range, SAMPLES) {
+        if t == 0.0 {
+            continue;
+        }
+        let v = grasp.moment(t).map_or(f64::INFINITY, |m| m / t);
+        if v > worst {
+            worst = v;
+            at = t;
+        }
+    }
+    Verdict::from_bool(
+        worst < 0.0,
+        MomentStabilityEvidence {
+            max_m_over_theta: worst,
+            at_theta: at,
+            m_at_zero: grasp.moments_at_zero().m,
+        },
+    )
+}
+
+/// Everything `softgrasp check` reports about one grasp.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StabilityReport {
+    /// The grasp's valid range.
+    pub range: ValidRange,
+    /// M(0) [N·mm].
+    pub m_at_zero: f64,
+    /// K = −dM/dθ at 0 [N·mm/rad].
+    pub stiffness: Option<f64>,
+    /// Lemma 1 per contact.
+    pub lemma1: Vec<Verdict<Lemma1Evidence>>,
+    /// Lemma 2 per contact.
+    pub lemma2: Vec<Verdict<Lemma2Evidence>>,
+    /// (51) per contact.
+    pub theorem2_condition: Vec<Verdict<Theorem2Evidence>>,
+    /// Theorem 2's conclusion applies: (51) at every contact, M(0) = 0 and
+    /// Lemma 1.
+    pub theorem2_applies: bool,
+    /// (5) over the sampled range.
+    pub moment_stability: Verdict<MomentStabilityEvidence>,
+    /// Theorem 1 (9) with the θ = 0 forces held invariant.
+    pub theorem1: Verdict<Theorem1Evidence>,
+    /// (10) with the same forces.
+    pub condition10: Verdict<Condition10Evidence>,
+    /// (12) per contact; `None` where the contact has no μ.
+    pub condition12: Vec<Option<Verdict<Condition12Evidence>>>,
+    /// The smallest μ for (12) per contact, h / |l|.
+    pub mu_required: Vec<f64>,
+    /// The friction cone (1) at θ = 0 per contact; `None` without μ.
+    pub friction_cone: Vec<Option<Verdict<FrictionConeEvidence>>>,
+    /// (2)–(3) with the θ = 0 forces and the given mass.
+    pub equilibrium: EquilibriumResidual,
+    /// (15)–(16): the same balance without the weight, as the paper writes it.
+    pub equilibrium_without_weight: EquilibriumResidual,
+}
+
+/// Tolerance on |M(0)| [N·mm], relative to Σ|terms|, for calling a grasp
+/// balanced in Theorem 2: rounding of a few operations per contact.
+pub const BALANCE_TOLERANCE: f64 = 1e-9;
+
+/// Every verdict for `grasp`, with the weight of `mass` [kg] in (2).
+#[must_use]
+pub fn report(grasp: &Grasp, mass: f64) -> StabilityReport {
+    let range = grasp.valid_range();
+    let lemma1: Vec<_> = grasp.contacts().iter().map(|c| lemma1(c, &range)).collect();
+    let lemma2: Vec<_> = grasp.contacts().iter().map(|c| lemma2(c, &range)).collect();
+    let t2: Vec<_> = grasp
+        .contacts()
+        .iter()
+        .map(|c| theorem2_condition(c, &range))
+        .collect();
+    let m0 = grasp.moments_at_zero().m;
+    let scale: f64 = grasp
+        .contacts()
+        .iter()
+        .map(|c| {
+            let s = c.state(0.0);
+            s.moment_r().abs() + (c.setup().h * s.f_phi.unwrap_or(0.0)).abs()
+        })
+        .sum();
+    let balanced = m0.abs() <= BALANCE_TOLERANCE * scale.max(1.0);
+    let hard_contacts = grasp.hard_contacts();
+    let condition12 = grasp
+        .contacts()
+        .iter()
+        .map(|c| {
+            c.setup()
+                .mu
+                .map(|mu| hard::condition12(c.setup().l, c.setup().h, mu))
+        })
+        .collect();
+    let mu_required = grasp
+        .contacts()
+        .iter()
+        .map(|c| hard::gamma_m(c.setup().l, c.setup().h).1)
+        .collect();
+    let friction_cone = hard_contacts
+        .iter()
+        .map(|c| c.mu.map(|mu| hard::friction_cone(c.force, c.normal, mu)))
+        .collect();
+    StabilityReport {
+        range,
+        m_at_zero: m0,
+        stiffness: grasp.stiffness(),
+        theorem2_applies: balanced
+            && t2.iter().all(Verdict::holds)
+            && lemma1.iter().all(Verdict::holds),
+        lemma1,
+        lemma2,
+        theorem2_condition: t2,
+        moment_stability: moment_stability(grasp),
+        theorem1: hard::theorem1(&hard_contacts),
+        condition10: hard::condition10(&hard_contacts),
+        condition12,
+        mu_required,
+        friction_cone,
+        equilibrium: hard::equilibrium_residual(&hard_contacts, mass),
+        equilibrium_without_weight: hard::equilibrium_residual(&hard_contacts, 0.0),
+    }
+}
