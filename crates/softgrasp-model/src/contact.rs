@@ -589,7 +589,7 @@ impl SoftContact {
         let phi = |s: &ContactState| s.phi;
         let dphi = |s: &ContactState| s.delta_phi;
         let lever = |s: &ContactState| Some(-s.lever);
-        let mut cuts: Vec<(Bound, &dyn Fn(&ContactState) -> Option<f64>, f64, f64)> = vec![
+        let mut cuts: Vec<(Bound, &Quantity, f64, f64)> = vec![
             (Bound::FingertipBase, &phi, 0.0, PI),
             (Bound::ShearLimit, &dphi, -PI, PI),
         ];
@@ -611,6 +611,9 @@ impl SoftContact {
         range
     }
 }
+
+/// A monotone quantity of a contact state, `None` where undefined.
+type Quantity = dyn Fn(&ContactState) -> Option<f64>;
 
 /// The point between `outer` (a range end) and `inner` (= 0, where the
 /// predicate is false) at which the monotone predicate `bad` stops holding,

@@ -63,7 +63,7 @@ impl StiffnessFit {
 fn line_fit(xy: &[(f64, f64)], what: &str) -> Result<LineFit, InputError> {
     let sxx: f64 = xy.iter().map(|(x, _)| x * x).sum();
     let sxy: f64 = xy.iter().map(|(x, y)| x * y).sum();
-    if !(sxx > 0.0) || !sxx.is_finite() {
+    if sxx.is_nan() || sxx <= 0.0 || !sxx.is_finite() {
         return Err(InputError::new(
             what,
             "",

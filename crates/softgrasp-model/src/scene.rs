@@ -234,7 +234,21 @@ fn json_error(e: serde_path_to_error::Error<serde_json::Error>) -> InputError {
         serde_json::error::Category::Syntax
         | serde_json::error::Category::Eof
         | serde_json::error::Category::Io => {
-            InputError::new("scene", "", format!("not valid JSON ({line}): {msg}"))
+            // A few syntax errors are about one value at a known path: a
+            // number too large for f64 (`1e999`), or an array with more
+            // elements than its fixed length (a vertex `[x, y, z]`).
+            let at_field = !(path.is_empty() || path == "." || path.contains('?'));
+            if at_field && msg == "number out of range" {
+                InputError::new(
+                    path,
+                    "",
+                    format!("must be a finite number; this one is out of range ({line})"),
+                )
+            } else if at_field && msg == "trailing characters" {
+                InputError::new(path, "", format!("has more elements than allowed ({line})"))
+            } else {
+                InputError::new("scene", "", format!("not valid JSON ({line}): {msg}"))
+            }
         }
         serde_json::error::Category::Data => {
             if let Some(rest) = msg.strip_prefix("missing field `") {

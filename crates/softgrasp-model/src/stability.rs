@@ -156,7 +156,8 @@ pub fn moment_stability(grasp: &Grasp) -> Verdict<MomentStabilityEvidence> {
     let range = grasp.valid_range();
     let (mut worst, mut at) = (f64::NEG_INFINITY, 0.0);
     for t in interior_samples(&range, SAMPLES) {
-        if t == 0.0 {
+        // (5) is about θ ≠ 0; at θ = 0 the ratio is 0/0 or rounding/0.
+        if t.abs() <= 1e-9 * range.width() {
             continue;
         }
         let v = grasp.moment(t).map_or(f64::INFINITY, |m| m / t);

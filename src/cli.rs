@@ -1,0 +1,349 @@
+//! The `softgrasp` command line.
+//!
+//! Bad input (a scene, an argument, a data file) prints one line,
+//! `error: <field> = <value>: <what is allowed>`, on stderr and exits with
+//! code 2. Failing to write an output exits with code 1.
+
+use crate::describe;
+use crate::report;
+use crate::sweep;
+use crate::theta::ThetaRange;
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use softgrasp_model::fit::{Sample, fit_stiffness};
+use softgrasp_model::{InputError, Scene};
+use std::ffi::OsString;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// Moment stability of objects grasped by soft fingertips.
+#[derive(Debug, Parser)]
+#[command(name = "softgrasp", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Where a scene comes from.
+#[derive(Debug, Args)]
+#[group(required = true, multiple = false)]
+pub struct SceneSource {
+    /// A scene file (JSON; mm, N, kg, N/mm^2, degrees).
+    #[arg(long, value_name = "FILE")]
+    pub scene: Option<PathBuf>,
+    /// A built-in scene: ex1, ex2 or ex3 (the paper's examples 1-3).
+    #[arg(long, value_name = "NAME")]
+    pub preset: Option<String>,
+}
+
+impl SceneSource {
+    /// Loads and validates the scene.
+    pub fn load(&self) -> Result<Scene, InputError> {
+        match (&self.scene, &self.preset) {
+            (Some(p), _) => Scene::load(p),
+            (None, Some(n)) => Scene::preset(n),
+            (None, None) => Err(InputError::new(
+                "--scene",
+                "",
+                "give --scene FILE or --preset NAME",
+            )),
+        }
+    }
+}
+
+/// Output format of tables.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum TableFormat {
+    /// Comma-separated values with a header line.
+    Csv,
+    /// A JSON document.
+    Json,
+}
+
+/// Output format of verdicts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ReportFormat {
+    /// Sentences with numbers.
+    Text,
+    /// The full report as JSON.
+    Json,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Reproduce the paper's three examples: derived quantities and verdicts on
+    /// stdout; sweep tables (CSV) and report.md, which compares each claim of
+    /// section IV with the equations, in --out.
+    Paper {
+        /// Directory for the sweep tables and report.md (created if missing).
+        #[arg(long, value_name = "DIR", default_value = "out/paper")]
+        out: PathBuf,
+    },
+    /// Tabulate M, M_r, M_phi, M_h and each contact's state over a grid of theta.
+    Sweep {
+        #[command(flatten)]
+        source: SceneSource,
+        /// The grid START:STOP:STEP in degrees, e.g. -2:2:0.1 (inclusive).
+        #[arg(
+            long = "theta-deg",
+            value_name = "START:STOP:STEP",
+            allow_hyphen_values = true
+        )]
+        theta_deg: String,
+        /// csv (header theta_deg,M,M_r,M_phi,M_h,valid,delta_r1,...) or json.
+        #[arg(long, value_enum, default_value_t = TableFormat::Csv)]
+        format: TableFormat,
+    },
+    /// Every condition and verdict of a scene, in words and numbers.
+    Check {
+        #[command(flatten)]
+        source: SceneSource,
+        /// text or json.
+        #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
+        format: ReportFormat,
+    },
+    /// Fit k_r and k_phi to measured forces (Appendix B).
+    Fit {
+        /// CSV with the header delta_r,phi_deg,delta_phi_deg,F_r,F_phi (mm, deg, deg, N, N).
+        #[arg(long, value_name = "FILE.csv")]
+        data: PathBuf,
+        /// Fingertip radius r [mm].
+        #[arg(long, value_name = "MM", default_value_t = 10.0)]
+        radius: f64,
+        /// text or json.
+        #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
+        format: ReportFormat,
+    },
+}
+
+/// What can go wrong in a command.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// Bad input: exit code 2.
+    #[error("{0}")]
+    Input(#[from] InputError),
+    /// An output could not be written: exit code 1.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// Why.
+        source: std::io::Error,
+    },
+}
+
+impl CliError {
+    /// The exit code: 2 for bad input, 1 otherwise.
+    #[must_use]
+    pub fn code(&self) -> u8 {
+        match self {
+            CliError::Input(_) => 2,
+            CliError::Io { .. } => 1,
+        }
+    }
+}
+
+/// Writes `text` to `path`, creating parent directories.
+pub fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
+    let io = |source| CliError::Io {
+        path: path.display().to_string(),
+        source,
+    };
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(io)?;
+    }
+    std::fs::write(path, text).map_err(io)
+}
+
+/// Runs the command line `args` (program name first); returns the exit code.
+pub fn run<I, T>(args: I) -> ExitCode
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(c) => c,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(
+                e.kind(),
+                ErrorKind::DisplayHelp
+                    | ErrorKind::DisplayVersion
+                    | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+            ) {
+                let _ = e.print();
+                return if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                    ExitCode::from(2)
+                } else {
+                    ExitCode::SUCCESS
+                };
+            }
+            eprintln!("{}", one_line(&e.render().to_string()));
+            return ExitCode::from(2);
+        }
+    };
+    let mut stdout = std::io::stdout().lock();
+    match execute(&cli.command, &mut stdout) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            let _ = stdout.flush();
+            eprintln!("error: {e}");
+            ExitCode::from(e.code())
+        }
+    }
+}
+
+/// clap's message up to its first blank line, joined into one line.
+fn one_line(msg: &str) -> String {
+    msg.lines()
+        .take_while(|l| !l.trim().is_empty())
+        .map(str::trim)
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn emit(out: &mut dyn Write, text: &str) -> Result<(), CliError> {
+    out.write_all(text.as_bytes())
+        .map_err(|source| CliError::Io {
+            path: "stdout".to_string(),
+            source,
+        })
+}
+
+/// Runs one subcommand, writing its main output to `out`.
+pub fn execute(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
+    match command {
+        Command::Paper { out: dir } => report::run_paper(dir, out),
+        Command::Sweep {
+            source,
+            theta_deg,
+            format,
+        } => {
+            let range = ThetaRange::parse("--theta-deg", theta_deg)?;
+            let scene = source.load()?;
+            let rows = sweep::rows(scene.grasp(), &range.values());
+            let text = match format {
+                TableFormat::Csv => sweep::to_csv(&rows, scene.contacts.len()),
+                TableFormat::Json => format!("{}\n", sweep::to_json(&scene.name, &rows)),
+            };
+            emit(out, &text)
+        }
+        Command::Check { source, format } => {
+            let scene = source.load()?;
+            let text = match format {
+                ReportFormat::Text => describe::check_text(&scene),
+                ReportFormat::Json => {
+                    let rep = describe::report_of(&scene);
+                    let v = serde_json::json!({
+                        "scene": scene.name,
+                        "beta_deg": scene.grasp().contacts().iter().map(|c| c.beta().to_degrees()).collect::<Vec<_>>(),
+                        "L_mm": scene.grasp().contacts().iter().map(|c| c.big_l()).collect::<Vec<_>>(),
+                        "report": rep,
+                    });
+                    format!("{}\n", serde_json::to_string_pretty(&v).unwrap_or_default())
+                }
+            };
+            emit(out, &text)
+        }
+        Command::Fit {
+            data,
+            radius,
+            format,
+        } => {
+            let samples = read_samples(data)?;
+            let fit = fit_stiffness(&samples, *radius).map_err(|e| {
+                if e.field == "radius" {
+                    InputError {
+                        field: "--radius".into(),
+                        ..e
+                    }
+                } else {
+                    e
+                }
+            })?;
+            let text = match format {
+                ReportFormat::Json => format!(
+                    "{}\n",
+                    serde_json::to_string_pretty(&fit).unwrap_or_default()
+                ),
+                ReportFormat::Text => format!(
+                    "{} samples, fingertip radius {} mm\n\
+                     k_r   = {} N/mm^2  (13)  residual RMS {} N, R^2 = {}\n\
+                     k_phi = {} N/mm^2  (14)  residual RMS {} N, R^2 = {}\n",
+                    fit.samples,
+                    radius,
+                    crate::output::sig(fit.radial.k, 6),
+                    crate::output::sig(fit.radial.rms, 4),
+                    crate::output::sig(fit.radial.r2, 6),
+                    crate::output::sig(fit.shear.k, 6),
+                    crate::output::sig(fit.shear.rms, 4),
+                    crate::output::sig(fit.shear.r2, 6),
+                ),
+            };
+            emit(out, &text)
+        }
+    }
+}
+
+/// The columns of a fit data file.
+pub const FIT_COLUMNS: [&str; 5] = ["delta_r", "phi_deg", "delta_phi_deg", "F_r", "F_phi"];
+
+/// Reads the samples of `softgrasp fit --data`.
+pub fn read_samples(path: &Path) -> Result<Vec<Sample>, InputError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| InputError::new("--data", path.display(), format!("cannot be read: {e}")))?;
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+    let (_, header) = lines.next().ok_or_else(|| {
+        InputError::new(
+            "--data",
+            path.display(),
+            format!("is empty; it needs the header {}", FIT_COLUMNS.join(",")),
+        )
+    })?;
+    let names: Vec<&str> = header.split(',').map(str::trim).collect();
+    let mut index = [0usize; 5];
+    for (k, want) in FIT_COLUMNS.iter().enumerate() {
+        index[k] = names.iter().position(|n| n == want).ok_or_else(|| {
+            InputError::new(
+                "--data",
+                path.display(),
+                format!(
+                    "has no column '{want}'; the header must name {}",
+                    FIT_COLUMNS.join(",")
+                ),
+            )
+        })?;
+    }
+    let mut samples = Vec::new();
+    for (lineno, line) in lines {
+        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+        let mut v = [0.0; 5];
+        for (k, &col) in index.iter().enumerate() {
+            let raw = cells.get(col).copied().unwrap_or("");
+            v[k] = raw
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| {
+                    InputError::new(
+                        format!("--data line {}, column {}", lineno + 1, FIT_COLUMNS[k]),
+                        if raw.is_empty() { "(empty)" } else { raw },
+                        "must be a finite number",
+                    )
+                })?;
+        }
+        samples.push(Sample {
+            delta_r: v[0],
+            phi: v[1].to_radians(),
+            delta_phi: v[2].to_radians(),
+            f_r: v[3],
+            f_phi: v[4],
+        });
+    }
+    Ok(samples)
+}
