@@ -147,8 +147,22 @@ const ANGLE_TOL: f64 = 1e-7;
 impl Scene {
     /// Parses and validates scene JSON. The error names the field.
     pub fn from_json(text: &str) -> Result<Self, InputError> {
-        let de = &mut serde_json::Deserializer::from_str(text);
-        let spec: SceneFile = serde_path_to_error::deserialize(de).map_err(json_error)?;
+        let mut de = serde_json::Deserializer::from_str(text);
+        let spec: SceneFile = serde_path_to_error::deserialize(&mut de).map_err(json_error)?;
+        // Anything but whitespace after the document is an error too.
+        de.end().map_err(|e| {
+            let msg = e.to_string();
+            let msg = msg.split(" at line ").next().unwrap_or(&msg).to_string();
+            InputError::new(
+                "scene",
+                "",
+                format!(
+                    "not valid JSON (line {}, column {}): {msg}",
+                    e.line(),
+                    e.column()
+                ),
+            )
+        })?;
         Self::from_spec(spec)
     }
 
@@ -202,9 +216,16 @@ impl Scene {
             let at = format!("contacts[{i}]");
             setups.push(contact_setup(&spec, i, c).map_err(|e| e.within(&at))?);
         }
+        // face_deg as typed (or defaulted), for error messages.
+        let typed_deg: Vec<f64> = spec
+            .contacts
+            .iter()
+            .zip(&setups)
+            .map(|(c, s)| c.face_deg.unwrap_or_else(|| s.face_angle.to_degrees()))
+            .collect();
         let (polygon, edges) = match &obj.polygon {
-            None => rectangle(obj, &mut setups)?,
-            Some(v) => polygon(obj, v, &mut setups)?,
+            None => rectangle(obj, &typed_deg, &mut setups)?,
+            Some(v) => polygon(obj, v, &typed_deg, &mut setups)?,
         };
         let inertia = match obj.inertia {
             Some(i) => positive("object.inertia", i)?,
@@ -349,6 +370,13 @@ fn contact_setup(spec: &SceneFile, i: usize, c: &ContactSpec) -> Result<ContactS
     })
 }
 
+/// A direction [rad] for a message, in degrees in [0, 360), rounded to 1e-9
+/// deg so that 30° does not print as 29.999999999999996.
+fn show_deg(angle: f64) -> String {
+    let d = (angle.to_degrees().rem_euclid(360.0) * 1e9).round() / 1e9;
+    show(if d >= 360.0 { 0.0 } else { d + 0.0 })
+}
+
 fn same_length(a: f64, b: f64) -> bool {
     (a - b).abs() <= LENGTH_TOL * a.abs().max(b.abs()).max(1.0)
 }
@@ -357,6 +385,7 @@ fn same_length(a: f64, b: f64) -> bool {
 /// extent and returns the outline and each contact's edge.
 fn rectangle(
     obj: &ObjectSpec,
+    typed_deg: &[f64],
     setups: &mut [ContactSetup],
 ) -> Result<(Vec<Vec2>, Vec<usize>), InputError> {
     let height = match obj.height {
@@ -380,7 +409,7 @@ fn rectangle(
         if (deg - 90.0 * k).abs() > 1e-9 {
             return Err(InputError::new(
                 format!("contacts[{i}].face_deg"),
-                show(deg),
+                show(typed_deg[i]),
                 "a rectangle object has faces at 0, 90, 180 and 270 deg; give object.polygon for others",
             ));
         }
@@ -477,7 +506,7 @@ fn finish_contacts(
                 show(s.h),
                 format!(
                     "its face (outward normal at {} deg) lies {} mm from the COM",
-                    show(n.angle().to_degrees().rem_euclid(360.0)),
+                    show_deg(n.angle()),
                     show(dist)
                 ),
             ));
@@ -502,6 +531,7 @@ fn finish_contacts(
 fn polygon(
     obj: &ObjectSpec,
     raw: &[[f64; 2]],
+    typed_deg: &[f64],
     setups: &mut [ContactSetup],
 ) -> Result<(Vec<Vec2>, Vec<usize>), InputError> {
     let n = raw.len();
@@ -519,17 +549,21 @@ fn polygon(
         v.push(Vec2::new(p[0], p[1]));
     }
     let scale = v.iter().map(|p| p.norm()).fold(0.0, f64::max).max(1e-300);
-    let mut turning = 0.0;
+    // Repeated vertices first: they would otherwise show as a straight turn.
     for i in 0..n {
-        let (a, b, c) = (v[i], v[(i + 1) % n], v[(i + 2) % n]);
-        let (e1, e2) = (b - a, c - b);
-        if e1.norm() <= 1e-12 * scale {
+        let (a, b) = (v[i], v[(i + 1) % n]);
+        if (b - a).norm() <= 1e-12 * scale {
             return Err(InputError::new(
                 format!("object.polygon[{}]", (i + 1) % n),
                 format!("[{}, {}]", show(b.x), show(b.y)),
                 format!("repeats vertex {i}"),
             ));
         }
+    }
+    let mut turning = 0.0;
+    for i in 0..n {
+        let (a, b, c) = (v[i], v[(i + 1) % n], v[(i + 2) % n]);
+        let (e1, e2) = (b - a, c - b);
         let cross = e1.cross(e2);
         if cross <= 1e-12 * scale * scale {
             let why = if v.windows(2).map(|w| w[0].cross(w[1])).sum::<f64>() + v[n - 1].cross(v[0])
@@ -604,13 +638,10 @@ fn polygon(
         match found {
             Some(e) => edges.push(e),
             None => {
-                let list: Vec<String> = normals
-                    .iter()
-                    .map(|a| show(a.to_degrees().rem_euclid(360.0)))
-                    .collect();
+                let list: Vec<String> = normals.iter().map(|&a| show_deg(a)).collect();
                 return Err(InputError::new(
                     format!("contacts[{i}].face_deg"),
-                    show(s.face_angle.to_degrees()),
+                    show(typed_deg[i]),
                     format!(
                         "no edge of object.polygon has this outward normal; its edges' normals are at [{}] deg",
                         list.join(", ")
