@@ -10,6 +10,7 @@ pub mod cli;
 pub mod describe;
 pub mod output;
 pub mod report;
+pub mod simulate;
 pub mod sweep;
 pub mod theta;
 

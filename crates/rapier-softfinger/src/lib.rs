@@ -1,1 +1,112 @@
+//! Soft semicircular fingertips for [Rapier 2D](https://rapier.rs): the force
+//! law of `softgrasp-model` as a custom contact between finger discs and
+//! convex polygons, with per-contact deformation state.
+//!
+//! A finger is a ball collider on any body (fixed, kinematic or dynamic); an
+//! object is a cuboid or convex-polygon collider. For every finger–object
+//! pair in reach, [`SoftFingerPipeline`] turns Rapier's rigid contact off (for
+//! that pair only), follows the contact's material angle φ and shear δ_φ
+//! with the rolling law, evaluates F_r (13) and F_φ (14) with
+//! [`softgrasp_model::Fingertip`] (the one place the law lives) and hands the
+//! forces to Rapier. Symbols and sign conventions are those of
+//! [`softgrasp_model`]'s crate docs.
+//!
+//! # Adding soft fingers to an existing world
+//!
+//! ```
+//! use rapier_softfinger::prelude::*;
+//! use rapier_softfinger::rapier::prelude::*;
+//!
+//! let mut world = PhysicsWorld::new();
+//! let object = world.bodies.insert(RigidBodyBuilder::dynamic());
+//! let box_co = world.colliders.insert_with_parent(ColliderBuilder::cuboid(0.05, 0.06), object, &mut world.bodies);
+//! let mut soft = SoftFingerPipeline::new(); // world lengths in metres
+//! soft.insert_object(box_co, &world.colliders).unwrap();
+//! for x in [-0.058, 0.058] {
+//!     let body = world.bodies.insert(RigidBodyBuilder::fixed().translation(Vector::new(x, 0.0)));
+//!     let disc = world.colliders.insert_with_parent(ColliderBuilder::ball(0.010), body, &mut world.bodies);
+//!     soft.insert_finger(disc, SoftFingerBuilder::new(Fingertip::PAPER).build(), &mut world.colliders).unwrap();
+//! }
+//! soft.step_world(&mut world, &(), &()); // instead of world.step()
+//! assert_eq!(soft.reports().len(), 2);
+//! ```
+//!
+//! # Units
+//!
+//! The fingertip is given in the model's units (mm, N/mm²). The world's length
+//! unit is metres unless [`SoftFingerPipeline::with_meters_per_unit`] says
+//! otherwise; masses are kg and times s, so world forces are
+//! kg·unit/s² (N for metres). Reports carry the model quantities in mm, rad
+//! and N, and the world force, point and torque in world units.
+//!
+//! # How the force reaches Rapier
+//!
+//! Before [`PhysicsPipeline::step`](rapier::pipeline::PhysicsPipeline::step)
+//! the plugin adds its force with `add_force_at_point` (the finger body gets
+//! the opposite force when it is dynamic); after the step it restores each
+//! body's user force and torque to what the user had set, bit for bit. A
+//! force added this way changes the velocity by exactly F dt / m over the
+//! step, and Rapier integrates it consistently with gravity in its substeps.
+//! An impulse applied before the step would not be: its whole Δv acts during
+//! every substep while gravity enters 1/n per substep, which biases the
+//! position against gravity by (n − 1)/(2n) · (F/m) dt² per step.
+//!
+//! With n substeps, Rapier's update for a force held constant over the step is
+//! x′ = x + v dt + (n + 1)/(2n) · a dt². The plugin therefore evaluates its
+//! geometry (by default, [`ContactTiming::Symplectic`]) at the pose the
+//! bodies start the step from, advanced along their current velocities by
+//! α dt with α = (n − 1)/(2n). The step is then a drift–kick–drift splitting,
+//! which is symplectic: the energy of an undamped grasp stays bounded instead
+//! of growing by ≈ (n − 1)/(2n) ω² dt² per step. With one substep α = 0 and
+//! the geometry is exactly that of the step's start;
+//! [`ContactTiming::StepStart`] forces that for any n.
+//!
+//! # Step size
+//!
+//! The soft contact is stiff: the paper's example 1 rings at about 37 Hz
+//! (ω ≈ 234 rad/s). An explicit force step needs ω dt well below 1; the
+//! accuracy table in the `softgrasp` README lists torque and period errors
+//! against dt.
+//!
+//! # Features
+//!
+//! - `f32` (default): on `rapier2d`; `f64`: on `rapier2d-f64` (wins when both
+//!   are on). [`rapier`] is the engine in use, so user code can be written
+//!   against `rapier_softfinger::rapier` for both.
+//! - `serde-serialize`: [`SoftFingerPipeline`] implements `Serialize` and
+//!   `Deserialize`; snapshot it together with Rapier's sets and a restored run
+//!   continues bit for bit.
+//! - `enhanced-determinism`, `parallel`: passed through to Rapier.
 
+#![warn(missing_docs)]
+
+#[cfg(all(feature = "f32", not(feature = "f64")))]
+pub use rapier2d as rapier;
+#[cfg(feature = "f64")]
+pub use rapier2d_f64 as rapier;
+#[cfg(not(any(feature = "f32", feature = "f64")))]
+compile_error!("rapier-softfinger needs the feature `f32` (default) or `f64`");
+
+mod convert;
+pub mod error;
+pub mod finger;
+pub mod geometry;
+pub mod hooks;
+pub mod pipeline;
+pub mod report;
+pub mod scene;
+
+pub use error::SoftFingerError;
+pub use finger::{SoftFinger, SoftFingerBuilder};
+pub use hooks::SoftFingerHooks;
+pub use pipeline::{ContactTiming, SoftFingerPipeline};
+pub use report::{ContactEvent, ContactFlags, ContactReport, Feature};
+pub use softgrasp_model::Fingertip;
+
+/// The types a user of the plugin needs.
+pub mod prelude {
+    pub use crate::{
+        ContactEvent, ContactFlags, ContactReport, ContactTiming, Feature, Fingertip, SoftFinger,
+        SoftFingerBuilder, SoftFingerError, SoftFingerHooks, SoftFingerPipeline,
+    };
+}

@@ -18,6 +18,21 @@ pub struct Moments {
     pub m: f64,
 }
 
+/// What the model predicts for an object released at θ = 0 with angular
+/// velocity ω₀: the motion of I θ″ = M(θ).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ReleasePrediction {
+    /// Period of the oscillation [s].
+    pub period_s: f64,
+    /// Smallest θ reached [rad].
+    pub theta_min: f64,
+    /// Largest θ reached [rad].
+    pub theta_max: f64,
+    /// Whether the motion leaves the valid range (a contact is lost there, and
+    /// a simulation cannot restore its preload when it comes back).
+    pub leaves_range: bool,
+}
+
 /// Everything the closed form says at one θ.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GraspState {
@@ -163,6 +178,85 @@ impl Grasp {
         (k > 0.0 && inertia > 0.0).then(|| std::f64::consts::TAU * (1e-3 * inertia / k).sqrt())
     }
 
+    /// Potential energy V(θ) = −∫₀^θ M(θ′) dθ′ [N·mm], by 8-point
+    /// Gauss–Legendre quadrature on 32 panels (M is smooth inside the valid
+    /// range; the rule is exact there to rounding). `None` where M is undefined.
+    #[must_use]
+    pub fn potential(&self, theta: f64) -> Option<f64> {
+        const X: [f64; 4] = [
+            0.183_434_642_495_649_8,
+            0.525_532_409_916_329,
+            0.796_666_477_413_626_7,
+            0.960_289_856_497_536_3,
+        ];
+        const W: [f64; 4] = [
+            0.362_683_783_378_362,
+            0.313_706_645_877_887_3,
+            0.222_381_034_453_374_5,
+            0.101_228_536_290_376_3,
+        ];
+        let panels = 32;
+        let h = theta / panels as f64;
+        let mut sum = 0.0;
+        for k in 0..panels {
+            let mid = h * (k as f64 + 0.5);
+            for (x, w) in X.iter().zip(W) {
+                sum += w * (self.moment(mid - 0.5 * h * x)? + self.moment(mid + 0.5 * h * x)?);
+            }
+        }
+        Some(-0.5 * h * sum)
+    }
+
+    /// The release of the object at θ = 0 with angular velocity `omega0`
+    /// [rad/s], for an inertia [kg·mm²] about the COM: I θ″ = M(θ) integrated
+    /// by classical Runge–Kutta with 20 000 steps per small-oscillation period
+    /// (local error ~(ω h)⁵, far below 1e-9 of the period), until θ comes
+    /// back through 0 in the starting direction. `None` unless K > 0,
+    /// ω₀ ≠ 0 and M stays defined.
+    ///
+    /// Units: θ″ [rad/s²] = 10³ M [N·mm] / I [kg·mm²].
+    #[must_use]
+    pub fn release_prediction(&self, inertia: f64, omega0: f64) -> Option<ReleasePrediction> {
+        let t_small = self.small_oscillation_period(inertia)?;
+        if omega0 == 0.0 || !omega0.is_finite() {
+            return None;
+        }
+        let accel = |th: f64| self.moment(th).map(|m| 1e3 * m / inertia);
+        let h = t_small / 20_000.0;
+        let dir = omega0.signum();
+        let (mut t, mut th, mut w) = (0.0, 0.0, omega0);
+        let (mut lo, mut hi) = (0.0f64, 0.0f64);
+        let mut left_start = false;
+        for _ in 0..20_000_000 {
+            let k1 = (w, accel(th)?);
+            let k2 = (w + 0.5 * h * k1.1, accel(th + 0.5 * h * k1.0)?);
+            let k3 = (w + 0.5 * h * k2.1, accel(th + 0.5 * h * k2.0)?);
+            let k4 = (w + h * k3.1, accel(th + h * k3.0)?);
+            let th1 = th + h / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+            let w1 = w + h / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+            lo = lo.min(th1);
+            hi = hi.max(th1);
+            if dir * th1 < 0.0 {
+                left_start = true;
+            }
+            if left_start && dir * th <= 0.0 && dir * th1 > 0.0 {
+                // Crossing of θ = 0 in the starting direction: cubic Hermite root.
+                let tc = hermite_root(th, w, th1, w1, h);
+                let range = self.range;
+                return Some(ReleasePrediction {
+                    period_s: t + tc,
+                    theta_min: lo,
+                    theta_max: hi,
+                    leaves_range: !(range.contains(lo) && range.contains(hi)),
+                });
+            }
+            t += h;
+            th = th1;
+            w = w1;
+        }
+        None
+    }
+
     /// The hard-finger grasp of (6): the same contact points with the θ = 0
     /// soft-finger forces held invariant. Vectors in the object frame.
     #[must_use]
@@ -196,4 +290,30 @@ fn moments_of(contacts: &[SoftContact], states: &[ContactState]) -> Option<Momen
     }
     m.m = m.m_r + m.m_phi;
     Some(m)
+}
+
+/// The root in [0, h] of the cubic Hermite interpolant through (0, y0, d0)
+/// and (h, y1, d1), where y0 and y1 bracket 0; by bisection.
+fn hermite_root(y0: f64, d0: f64, y1: f64, d1: f64, h: f64) -> f64 {
+    let at = |s: f64| {
+        let u = s / h;
+        let (h00, h10, h01, h11) = (
+            2.0 * u * u * u - 3.0 * u * u + 1.0,
+            u * u * u - 2.0 * u * u + u,
+            -2.0 * u * u * u + 3.0 * u * u,
+            u * u * u - u * u,
+        );
+        h00 * y0 + h10 * h * d0 + h01 * y1 + h11 * h * d1
+    };
+    let (mut a, mut b) = (0.0, h);
+    let fa = at(a);
+    for _ in 0..100 {
+        let m = 0.5 * (a + b);
+        if (at(m) > 0.0) == (fa > 0.0) {
+            a = m
+        } else {
+            b = m
+        }
+    }
+    0.5 * (a + b)
 }
