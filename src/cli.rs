@@ -61,6 +61,15 @@ pub enum TableFormat {
     Json,
 }
 
+/// What `simulate` does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SimMode {
+    /// Quasi-static rotation through a grid of theta.
+    Sweep,
+    /// Free rotation from theta = 0 with an initial angular velocity.
+    Release,
+}
+
 /// Output format of verdicts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum ReportFormat {
@@ -103,6 +112,38 @@ pub enum Command {
         /// text or json.
         #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
         format: ReportFormat,
+    },
+    /// Rotate the object in Rapier with the soft-finger plugin and compare the
+    /// torque it gets with M(theta). The object's translation is locked.
+    Simulate {
+        #[command(flatten)]
+        source: SceneSource,
+        /// sweep: turn the object quasi-statically through --theta-deg;
+        /// release: let it swing from theta = 0 with --omega0.
+        #[arg(long, value_enum)]
+        mode: SimMode,
+        /// sweep: the grid START:STOP:STEP in degrees.
+        #[arg(
+            long = "theta-deg",
+            value_name = "START:STOP:STEP",
+            allow_hyphen_values = true
+        )]
+        theta_deg: Option<String>,
+        /// Time step [s]. The contact is stiff (example 1 rings at 37 Hz); 1e-4 s keeps torque and period errors below 1e-4.
+        #[arg(long, value_name = "S", default_value_t = 1e-4)]
+        dt: f64,
+        /// release: initial angular velocity [rad/s].
+        #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true)]
+        omega0: Option<f64>,
+        /// release: simulated time [s].
+        #[arg(long, value_name = "S")]
+        duration: Option<f64>,
+        /// release: also write the series t,theta_deg,omega,torque_sim,M_model to this CSV.
+        #[arg(long, value_name = "FILE.csv")]
+        series: Option<PathBuf>,
+        /// sweep: csv (theta_deg,torque_sim,M_model,error; N*mm) or json. release: json.
+        #[arg(long, value_enum)]
+        format: Option<TableFormat>,
     },
     /// Fit k_r and k_phi to measured forces (Appendix B).
     Fit {
@@ -247,6 +288,99 @@ pub fn execute(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
             };
             emit(out, &text)
         }
+        Command::Simulate {
+            source,
+            mode,
+            theta_deg,
+            dt,
+            omega0,
+            duration,
+            series,
+            format,
+        } => match mode {
+            SimMode::Sweep => {
+                let grid = theta_deg.as_deref().ok_or_else(|| {
+                    InputError::new(
+                        "--theta-deg",
+                        "",
+                        "missing: --mode sweep needs --theta-deg START:STOP:STEP",
+                    )
+                })?;
+                let range = ThetaRange::parse("--theta-deg", grid)?;
+                if let Some(p) = series {
+                    return Err(
+                        InputError::new("--series", p.display(), "is for --mode release").into(),
+                    );
+                }
+                if omega0.is_some() || duration.is_some() {
+                    return Err(InputError::new(
+                        if omega0.is_some() {
+                            "--omega0"
+                        } else {
+                            "--duration"
+                        },
+                        "",
+                        "is for --mode release",
+                    )
+                    .into());
+                }
+                let scene = source.load()?;
+                let points = crate::simulate::quasi_static_sweep(&scene, &range.values(), *dt)?;
+                let text = match format.unwrap_or(TableFormat::Csv) {
+                    TableFormat::Csv => crate::simulate::sweep_csv(&points),
+                    TableFormat::Json => format!(
+                        "{}\n",
+                        crate::simulate::sweep_json(&scene.name, *dt, &points)
+                    ),
+                };
+                emit(out, &text)
+            }
+            SimMode::Release => {
+                let omega0 = omega0.ok_or_else(|| {
+                    InputError::new(
+                        "--omega0",
+                        "",
+                        "missing: --mode release needs --omega0 RAD_PER_S",
+                    )
+                })?;
+                let duration = duration.ok_or_else(|| {
+                    InputError::new(
+                        "--duration",
+                        "",
+                        "missing: --mode release needs --duration S",
+                    )
+                })?;
+                if *format == Some(TableFormat::Csv) {
+                    return Err(InputError::new(
+                        "--format",
+                        "csv",
+                        "--mode release prints json; the series goes to --series FILE.csv",
+                    )
+                    .into());
+                }
+                if let Some(t) = theta_deg {
+                    return Err(InputError::new("--theta-deg", t, "is for --mode sweep").into());
+                }
+                let scene = source.load()?;
+                let run = crate::simulate::release(&scene, omega0, duration, *dt)?;
+                if let Some(p) = series {
+                    write_file(p, &crate::simulate::series_csv(&run))?;
+                }
+                emit(
+                    out,
+                    &format!(
+                        "{}\n",
+                        serde_json::to_string_pretty(&crate::simulate::release_json(
+                            &scene.name,
+                            omega0,
+                            *dt,
+                            &run
+                        ))
+                        .unwrap_or_default()
+                    ),
+                )
+            }
+        },
         Command::Fit {
             data,
             radius,

@@ -7,6 +7,7 @@
 //! [`rapier_softfinger`].
 
 pub mod cli;
+pub mod demo;
 pub mod describe;
 pub mod output;
 pub mod report;

@@ -262,3 +262,76 @@ pub fn release(
         series,
     })
 }
+
+/// The sweep as CSV: `theta_deg,torque_sim,M_model,error` (deg, N·mm).
+#[must_use]
+pub fn sweep_csv(points: &[SweepPoint]) -> String {
+    use crate::output::cell;
+    let mut out = String::from("theta_deg,torque_sim,M_model,error\n");
+    for p in points {
+        out.push_str(&format!(
+            "{},{},{},{}\n",
+            cell(Some(p.theta_deg)),
+            cell(Some(p.torque_sim)),
+            cell(p.m_model),
+            cell(p.error())
+        ));
+    }
+    out
+}
+
+/// The sweep as JSON.
+#[must_use]
+pub fn sweep_json(name: &str, dt: f64, points: &[SweepPoint]) -> serde_json::Value {
+    use crate::output::json;
+    serde_json::json!({
+        "scene": name,
+        "dt_s": dt,
+        "units": {"theta": "deg", "torque": "N*mm"},
+        "rows": points.iter().map(|p| serde_json::json!({
+            "theta_deg": json(Some(p.theta_deg)),
+            "torque_sim": json(Some(p.torque_sim)),
+            "M_model": json(p.m_model),
+            "error": json(p.error()),
+        })).collect::<Vec<_>>(),
+    })
+}
+
+/// The release summary as JSON.
+#[must_use]
+pub fn release_json(name: &str, omega0: f64, dt: f64, run: &ReleaseRun) -> serde_json::Value {
+    use crate::output::json;
+    serde_json::json!({
+        "scene": name,
+        "omega0_rad_per_s": omega0,
+        "dt_s": dt,
+        "steps": run.steps,
+        "period_s": json(run.period_s),
+        "predicted_period_s": json(run.predicted_period_s),
+        "period_error_rel": json(run.period_s.zip(run.predicted_period_s).map(|(a, b)| a / b - 1.0)),
+        "theta_min_deg": json(Some(run.theta_min_deg)),
+        "theta_max_deg": json(Some(run.theta_max_deg)),
+        "energy_drift_rel": json(Some(run.energy_drift_rel)),
+        "max_torque_error_nmm": json(Some(run.max_torque_error)),
+        "max_abs_moment_nmm": json(Some(run.max_abs_moment)),
+    })
+}
+
+/// The release series as CSV: `t,theta_deg,omega,torque_sim,M_model`
+/// (s, deg, rad/s, N·mm, N·mm).
+#[must_use]
+pub fn series_csv(run: &ReleaseRun) -> String {
+    use crate::output::cell;
+    let mut out = String::from("t,theta_deg,omega,torque_sim,M_model\n");
+    for s in &run.series {
+        out.push_str(&format!(
+            "{},{},{},{},{}\n",
+            cell(Some(s.t)),
+            cell(Some(s.theta_deg)),
+            cell(Some(s.omega)),
+            cell(Some(s.torque_sim)),
+            cell(s.m_model)
+        ));
+    }
+    out
+}

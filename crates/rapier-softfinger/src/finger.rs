@@ -56,6 +56,15 @@ impl SoftFingerBuilder {
         self
     }
 
+    /// Points the fingertip's apex (φ = π/2, the middle of the half disc)
+    /// along the direction at polar angle `angle` [rad] in the body's frame:
+    /// `local_rotation = angle − π/2`. A finger pressing on an object to its
+    /// left (contact direction −x) points at π.
+    pub fn pointing(mut self, angle: f64) -> Self {
+        self.finger.local_rotation = angle - std::f64::consts::FRAC_PI_2;
+        self
+    }
+
     /// Limits the shear force to μ F_r and lets the contact slip beyond it.
     pub fn friction(mut self, mu: f64) -> Self {
         self.finger.friction = Some(mu);

@@ -22,14 +22,21 @@
 //! let box_co = world.colliders.insert_with_parent(ColliderBuilder::cuboid(0.05, 0.06), object, &mut world.bodies);
 //! let mut soft = SoftFingerPipeline::new(); // world lengths in metres
 //! soft.insert_object(box_co, &world.colliders).unwrap();
-//! for x in [-0.058, 0.058] {
+//! for (x, towards) in [(-0.058, 0.0), (0.058, std::f64::consts::PI)] {
 //!     let body = world.bodies.insert(RigidBodyBuilder::fixed().translation(Vector::new(x, 0.0)));
 //!     let disc = world.colliders.insert_with_parent(ColliderBuilder::ball(0.010), body, &mut world.bodies);
-//!     soft.insert_finger(disc, SoftFingerBuilder::new(Fingertip::PAPER).build(), &mut world.colliders).unwrap();
+//!     let finger = SoftFingerBuilder::new(Fingertip::PAPER).pointing(towards).build();
+//!     soft.insert_finger(disc, finger, &mut world.colliders).unwrap();
 //! }
 //! soft.step_world(&mut world, &(), &()); // instead of world.step()
 //! assert_eq!(soft.reports().len(), 2);
 //! ```
+//!
+//! A fingertip is a half disc: its soft side spans the polar angles (0, π)
+//! of the finger frame, with the apex at π/2. Point it at the object with
+//! [`SoftFingerBuilder::pointing`]; a contact near 0 or π is at the base of
+//! the half disc, where the shear law (14) is singular (reported as
+//! [`ContactFlags::at_base`]).
 //!
 //! # Units
 //!

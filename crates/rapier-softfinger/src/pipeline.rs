@@ -21,6 +21,11 @@ pub const BASE_MARGIN: f64 = 1e-3;
 /// shear law (14), singular at r_a = 0, is then not applied.
 pub const DEEP_FRACTION: f64 = 0.01;
 
+/// A contact whose force changes over a step by more than this fraction keeps
+/// its bodies awake: Rapier's sleep test looks at velocities only, and would
+/// otherwise freeze an elastic grasp in the middle of a slow swing.
+pub const KEEP_AWAKE_FRACTION: f64 = 1e-4;
+
 /// At which configuration the contact geometry of a step is evaluated.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 #[cfg_attr(
@@ -899,6 +904,20 @@ impl PairContext<'_> {
                     force: vr(-force_w),
                     torque: r((point - c).cross(-force_w)),
                 });
+            }
+        }
+        // Keep the pair awake while its force is still changing.
+        if let Some(old) = self.old {
+            let change = v64(old.report.force) - force_w;
+            if change.norm() > KEEP_AWAKE_FRACTION * force_w.norm() {
+                for h in [ob.filter(|_| object_dynamic), fb.filter(|_| finger_dynamic)]
+                    .into_iter()
+                    .flatten()
+                {
+                    if let Some(b) = bodies.get_mut(h) {
+                        b.wake_up(true);
+                    }
+                }
             }
         }
         let report = ContactReport {
