@@ -129,13 +129,13 @@ pub enum Command {
             allow_hyphen_values = true
         )]
         theta_deg: Option<String>,
-        /// Time step [s]. The contact is stiff (example 1 rings at 37 Hz); 1e-4 s keeps torque and period errors below 1e-4.
+        /// Time step \[s\]. The contact is stiff (example 1 rings at 37 Hz); 1e-4 s keeps torque and period errors below 1e-4.
         #[arg(long, value_name = "S", default_value_t = 1e-4)]
         dt: f64,
-        /// release: initial angular velocity [rad/s].
+        /// release: initial angular velocity \[rad/s\].
         #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true)]
         omega0: Option<f64>,
-        /// release: simulated time [s].
+        /// release: simulated time \[s\].
         #[arg(long, value_name = "S")]
         duration: Option<f64>,
         /// release: also write the series t,theta_deg,omega,torque_sim,M_model to this CSV.
@@ -150,7 +150,7 @@ pub enum Command {
         /// CSV with the header delta_r,phi_deg,delta_phi_deg,F_r,F_phi (mm, deg, deg, N, N).
         #[arg(long, value_name = "FILE.csv")]
         data: PathBuf,
-        /// Fingertip radius r [mm].
+        /// Fingertip radius r \[mm\].
         #[arg(long, value_name = "MM", default_value_t = 10.0)]
         radius: f64,
         /// text or json.

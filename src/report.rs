@@ -82,7 +82,7 @@ fn restoring(grasp: &Grasp, q: impl Fn(f64) -> Option<f64>) -> (bool, f64, f64) 
     (worst.0 < 0.0, worst.0, worst.1)
 }
 
-/// dF_r,i/dθ and dF_φ,i/dθ at θ = 0 [N/rad] for each contact.
+/// dF_r,i/dθ and dF_φ,i/dθ at θ = 0 \[N/rad\] for each contact.
 fn force_slopes(grasp: &Grasp) -> Vec<(f64, f64)> {
     grasp
         .contacts()

@@ -8,7 +8,7 @@ use rapier_softfinger::rapier::math::{Pose, Real, Vector};
 use rapier_softfinger::scene::{SceneOptions, SceneWorld, build_world};
 use softgrasp_model::{Grasp, InputError, Scene};
 
-/// Largest rotation between two quasi-static samples [deg]: the rolling law
+/// Largest rotation between two quasi-static samples \[deg\]: the rolling law
 /// is integrated along the path, and with this increment its midpoint rule
 /// errs by ~1e-9 relative over the paper's ranges.
 pub const SWEEP_INCREMENT_DEG: f64 = 0.002;
@@ -21,18 +21,18 @@ fn real(x: f64) -> Real {
 /// One row of a quasi-static sweep.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SweepPoint {
-    /// θ [deg].
+    /// θ \[deg\].
     pub theta_deg: f64,
-    /// Torque Rapier applied to the object, I Δω / dt [N·mm].
+    /// Torque Rapier applied to the object, I Δω / dt \[N·mm\].
     pub torque_sim: f64,
-    /// M(θ) of the closed form [N·mm]; `None` where undefined.
+    /// M(θ) of the closed form \[N·mm\]; `None` where undefined.
     pub m_model: Option<f64>,
-    /// Torque the plugin reported [N·mm].
+    /// Torque the plugin reported \[N·mm\].
     pub torque_reported: f64,
 }
 
 impl SweepPoint {
-    /// torque_sim − M(θ) [N·mm].
+    /// torque_sim − M(θ) \[N·mm\].
     #[must_use]
     pub fn error(&self) -> Option<f64> {
         self.m_model.map(|m| self.torque_sim - m)
@@ -51,8 +51,8 @@ fn check_dt(dt: f64) -> Result<(), InputError> {
     }
 }
 
-/// Holds the object at θ [rad] at rest, steps once and returns the torque
-/// Rapier applied [N·mm] and the plugin's report of it [N·mm].
+/// Holds the object at θ \[rad\] at rest, steps once and returns the torque
+/// Rapier applied \[N·mm\] and the plugin's report of it \[N·mm\].
 fn hold_and_measure(sim: &mut SceneWorld, theta: f64, dt: f64) -> (f64, f64) {
     let b = &mut sim.world.bodies[sim.object];
     b.set_position(Pose::new(Vector::ZERO, real(theta)), true);
@@ -127,36 +127,36 @@ pub fn predicted_release(
 /// One sample of a release run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ReleaseSample {
-    /// Time at the start of the step [s].
+    /// Time at the start of the step \[s\].
     pub t: f64,
-    /// θ at the start of the step [deg].
+    /// θ at the start of the step \[deg\].
     pub theta_deg: f64,
-    /// Angular velocity at the start of the step [rad/s].
+    /// Angular velocity at the start of the step \[rad/s\].
     pub omega: f64,
-    /// Torque Rapier applied over the step, I Δω / dt [N·mm].
+    /// Torque Rapier applied over the step, I Δω / dt \[N·mm\].
     pub torque_sim: f64,
-    /// M(θ) [N·mm]; `None` where undefined.
+    /// M(θ) \[N·mm\]; `None` where undefined.
     pub m_model: Option<f64>,
 }
 
 /// The outcome of a release run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ReleaseRun {
-    /// Mean period between crossings of θ = 0 in the starting direction [s].
+    /// Mean period between crossings of θ = 0 in the starting direction \[s\].
     pub period_s: Option<f64>,
-    /// The model's period for the same release [s].
+    /// The model's period for the same release \[s\].
     pub predicted_period_s: Option<f64>,
-    /// Smallest θ [deg].
+    /// Smallest θ \[deg\].
     pub theta_min_deg: f64,
-    /// Largest θ [deg].
+    /// Largest θ \[deg\].
     pub theta_max_deg: f64,
     /// max |E − E₀| / E₀ over the run, E = ½ I ω̄² + V(θ) with the model's
     /// potential V and ω̄ the mean of the angular velocities before and after
     /// the step: the velocity a symplectic Euler step associates with θ.
     pub energy_drift_rel: f64,
-    /// Largest |torque_sim − M(θ)| [N·mm].
+    /// Largest |torque_sim − M(θ)| \[N·mm\].
     pub max_torque_error: f64,
-    /// Largest |M(θ)| on the run [N·mm].
+    /// Largest |M(θ)| on the run \[N·mm\].
     pub max_abs_moment: f64,
     /// Steps taken.
     pub steps: usize,
@@ -164,8 +164,8 @@ pub struct ReleaseRun {
     pub series: Vec<ReleaseSample>,
 }
 
-/// Releases the object at θ = 0 with angular velocity `omega0` [rad/s],
-/// translation locked, for `duration` [s] in steps of `dt` [s].
+/// Releases the object at θ = 0 with angular velocity `omega0` \[rad/s\],
+/// translation locked, for `duration` \[s\] in steps of `dt` \[s\].
 pub fn release(
     scene: &Scene,
     omega0: f64,

@@ -14,30 +14,30 @@ use std::fmt::Write as _;
 /// One contact in one row.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SweepContact {
-    /// δ_r [mm].
+    /// δ_r \[mm\].
     pub delta_r: f64,
-    /// δ_φ [deg].
+    /// δ_φ \[deg\].
     pub delta_phi_deg: Option<f64>,
-    /// φ [deg].
+    /// φ \[deg\].
     pub phi_deg: Option<f64>,
-    /// F_r [N].
+    /// F_r \[N\].
     pub f_r: Option<f64>,
-    /// F_φ [N].
+    /// F_φ \[N\].
     pub f_phi: Option<f64>,
 }
 
 /// One row of a sweep.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SweepRow {
-    /// θ [deg].
+    /// θ \[deg\].
     pub theta_deg: f64,
-    /// M [N·mm], (25).
+    /// M \[N·mm\], (25).
     pub m: Option<f64>,
-    /// M_r [N·mm], (26).
+    /// M_r \[N·mm\], (26).
     pub m_r: Option<f64>,
-    /// M_φ [N·mm], (27).
+    /// M_φ \[N·mm\], (27).
     pub m_phi: Option<f64>,
-    /// M_h [N·mm], (6), with the θ = 0 forces held invariant.
+    /// M_h \[N·mm\], (6), with the θ = 0 forces held invariant.
     pub m_h: f64,
     /// Whether θ lies inside the valid range.
     pub valid: bool,

@@ -6,14 +6,14 @@ use softgrasp_model::error::show;
 /// The most rows a sweep may ask for.
 pub const MAX_ROWS: usize = 100_000;
 
-/// An inclusive range of θ [deg] with a positive step.
+/// An inclusive range of θ \[deg\] with a positive step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ThetaRange {
-    /// First θ [deg].
+    /// First θ \[deg\].
     pub start: f64,
-    /// Last θ [deg], reached if it lies on the grid (to 1e-9 of a step).
+    /// Last θ \[deg\], reached if it lies on the grid (to 1e-9 of a step).
     pub stop: f64,
-    /// Step [deg], > 0.
+    /// Step \[deg\], > 0.
     pub step: f64,
 }
 
@@ -61,7 +61,7 @@ impl ThetaRange {
         ((self.stop - self.start) / self.step + 1e-9).floor() + 1.0
     }
 
-    /// The grid values [deg].
+    /// The grid values \[deg\].
     #[must_use]
     pub fn values(&self) -> Vec<f64> {
         let n = self.count_f64() as usize;

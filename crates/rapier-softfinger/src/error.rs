@@ -25,7 +25,7 @@ pub enum SoftFingerError {
         collider: ColliderHandle,
         /// Ball radius converted to mm.
         ball_mm: f64,
-        /// Fingertip radius [mm].
+        /// Fingertip radius \[mm\].
         fingertip_mm: f64,
     },
     /// The collider is already registered in the other role.

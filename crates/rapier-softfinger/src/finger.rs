@@ -15,17 +15,17 @@ use softgrasp_model::{Fingertip, InputError};
     derive(serde::Serialize, serde::Deserialize)
 )]
 pub struct SoftFinger {
-    /// Radius [mm] and stiffness k_r, k_φ [N/mm²] of (13)–(14).
+    /// Radius \[mm\] and stiffness k_r, k_φ \[N/mm²\] of (13)–(14).
     pub fingertip: Fingertip,
-    /// Rotation of Σ_F relative to the body's frame [rad].
+    /// Rotation of Σ_F relative to the body's frame \[rad\].
     pub local_rotation: f64,
     /// Coulomb limit |F_φ| ≤ μ F_r, with slip beyond it. `None` (default):
     /// the contact sticks, as in the paper.
     pub friction: Option<f64>,
-    /// Viscous damping on the radial deformation rate [N·s/mm]: adds
+    /// Viscous damping on the radial deformation rate \[N·s/mm\]: adds
     /// c · dδ_r/dt to F_r (never making it pull). Default 0.
     pub radial_damping: f64,
-    /// δ_φ [rad] that a new contact of this finger starts with. Default 0.
+    /// δ_φ \[rad\] that a new contact of this finger starts with. Default 0.
     pub initial_shear: f64,
 }
 
@@ -50,14 +50,14 @@ impl SoftFingerBuilder {
         }
     }
 
-    /// Turns the finger frame by `angle` [rad] relative to the body's frame.
+    /// Turns the finger frame by `angle` \[rad\] relative to the body's frame.
     pub fn local_rotation(mut self, angle: f64) -> Self {
         self.finger.local_rotation = angle;
         self
     }
 
     /// Points the fingertip's apex (φ = π/2, the middle of the half disc)
-    /// along the direction at polar angle `angle` [rad] in the body's frame:
+    /// along the direction at polar angle `angle` \[rad\] in the body's frame:
     /// `local_rotation = angle − π/2`. A finger pressing on an object to its
     /// left (contact direction −x) points at π.
     pub fn pointing(mut self, angle: f64) -> Self {
@@ -71,13 +71,13 @@ impl SoftFingerBuilder {
         self
     }
 
-    /// Viscous damping c [N·s/mm] on the radial deformation rate.
+    /// Viscous damping c \[N·s/mm\] on the radial deformation rate.
     pub fn radial_damping(mut self, c: f64) -> Self {
         self.finger.radial_damping = c;
         self
     }
 
-    /// The shear δ_φ [rad] a new contact starts with.
+    /// The shear δ_φ \[rad\] a new contact starts with.
     pub fn initial_shear(mut self, delta_phi: f64) -> Self {
         self.finger.initial_shear = delta_phi;
         self

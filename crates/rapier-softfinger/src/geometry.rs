@@ -15,9 +15,9 @@ pub struct Outline {
     vertices: Vec<Vec2>,
     /// Unit tangent of edge k (from vertex k to vertex k + 1).
     tangents: Vec<Vec2>,
-    /// Length of edge k [mm].
+    /// Length of edge k \[mm\].
     lengths: Vec<f64>,
-    /// s at vertex k [mm].
+    /// s at vertex k \[mm\].
     starts: Vec<f64>,
     perimeter: f64,
 }
@@ -27,19 +27,19 @@ pub struct Outline {
 pub struct Touch {
     /// The feature touched.
     pub feature: Feature,
-    /// The contact point on the outline [mm].
+    /// The contact point on the outline \[mm\].
     pub point: Vec2,
     /// Unit contact direction from the finger centre into the object: −n on
     /// an edge, (vertex − centre)/|…| on a vertex.
     pub direction: Vec2,
-    /// Signed distance centre → outline [mm]; ≤ 0 when the centre is inside.
+    /// Signed distance centre → outline \[mm\]; ≤ 0 when the centre is inside.
     pub r_a: f64,
-    /// Perimeter coordinate of the contact point [mm].
+    /// Perimeter coordinate of the contact point \[mm\].
     pub s: f64,
 }
 
 impl Outline {
-    /// An outline from CCW vertices [mm]. `None` unless it has at least three
+    /// An outline from CCW vertices \[mm\]. `None` unless it has at least three
     /// vertices with non-zero edges.
     #[must_use]
     pub fn new(vertices: Vec<Vec2>) -> Option<Self> {
@@ -71,20 +71,20 @@ impl Outline {
         })
     }
 
-    /// The vertices [mm].
+    /// The vertices \[mm\].
     #[must_use]
     pub fn vertices(&self) -> &[Vec2] {
         &self.vertices
     }
 
-    /// Total perimeter [mm].
+    /// Total perimeter \[mm\].
     #[must_use]
     pub fn perimeter(&self) -> f64 {
         self.perimeter
     }
 
     /// The signed change of perimeter coordinate from `from` to `to`, the
-    /// short way round [mm].
+    /// short way round \[mm\].
     #[must_use]
     pub fn ds(&self, from: f64, to: f64) -> f64 {
         let mut d = to - from;
@@ -97,7 +97,7 @@ impl Outline {
         d
     }
 
-    /// The contact of a finger centre `c` [mm] with the outline: the closest
+    /// The contact of a finger centre `c` \[mm\] with the outline: the closest
     /// point when `c` is outside, the foot on the nearest edge when inside.
     #[must_use]
     pub fn touch(&self, c: Vec2) -> Touch {

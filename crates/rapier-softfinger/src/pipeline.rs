@@ -13,7 +13,7 @@ use softgrasp_model::world::wrap_pi;
 use softgrasp_model::{InputError, Vec2};
 use std::f64::consts::PI;
 
-/// Margin [rad] inside (0, π) at which the shear law is evaluated once the
+/// Margin \[rad\] inside (0, π) at which the shear law is evaluated once the
 /// material angle φ reaches the fingertip's base.
 pub const BASE_MARGIN: f64 = 1e-3;
 
@@ -81,11 +81,11 @@ struct ObjectEntry {
     derive(serde::Serialize, serde::Deserialize)
 )]
 struct ContactState {
-    /// Material angle φ [rad].
+    /// Material angle φ \[rad\].
     phi: f64,
-    /// Perimeter coordinate of the contact at the last evaluation [mm].
+    /// Perimeter coordinate of the contact at the last evaluation \[mm\].
     s: f64,
-    /// r_a at the last evaluation [mm].
+    /// r_a at the last evaluation \[mm\].
     r_a: f64,
     /// The last report (its handles are the pair).
     report: ContactReport,
@@ -399,7 +399,7 @@ impl SoftFingerPipeline {
         });
     }
 
-    /// Presets the shear δ_φ [rad] a contact between `finger` and `object`
+    /// Presets the shear δ_φ \[rad\] a contact between `finger` and `object`
     /// starts with (instead of the finger's `initial_shear`). An existing
     /// contact of the pair has its material angle reset so that δ_φ takes
     /// this value at the next step.
@@ -701,7 +701,7 @@ fn moving(b: &RigidBody) -> bool {
     }
 }
 
-/// A body's pose at the fraction `alpha` of a step of `dt` [s].
+/// A body's pose at the fraction `alpha` of a step of `dt` \[s\].
 fn eval_body_pose(b: &RigidBody, dt: f64, alpha: f64) -> Pose {
     if alpha == 0.0 {
         return *b.position();

@@ -49,19 +49,19 @@ pub struct ContactReport {
     pub finger: ColliderHandle,
     /// The object collider.
     pub object: ColliderHandle,
-    /// δ_r [mm].
+    /// δ_r \[mm\].
     pub delta_r: f64,
-    /// δ_φ [rad].
+    /// δ_φ \[rad\].
     pub delta_phi: f64,
-    /// Material angle φ [rad].
+    /// Material angle φ \[rad\].
     pub phi: f64,
-    /// Polar angle ψ of the contact direction in the finger frame [rad].
+    /// Polar angle ψ of the contact direction in the finger frame \[rad\].
     pub psi: f64,
-    /// r_a = r − δ_r: distance finger centre → contact [mm].
+    /// r_a = r − δ_r: distance finger centre → contact \[mm\].
     pub r_a: f64,
-    /// F_r [N], including damping.
+    /// F_r \[N\], including damping.
     pub f_r: f64,
-    /// F_φ [N].
+    /// F_φ \[N\].
     pub f_phi: f64,
     /// Force on the object, world units (its opposite acts on the finger).
     pub force: Vector,

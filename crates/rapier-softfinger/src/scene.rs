@@ -23,7 +23,7 @@ pub struct SceneOptions {
     pub lock_translation: bool,
     /// Standard gravity along −y (default off: the paper's (15) has none).
     pub gravity: bool,
-    /// Step [s] (default 1e-4).
+    /// Step \[s\] (default 1e-4).
     pub dt: f64,
     /// Rapier substeps per step (default 1).
     pub substeps: usize,
@@ -50,7 +50,7 @@ impl Default for SceneOptions {
 }
 
 impl SceneOptions {
-    /// Sets the step [s].
+    /// Sets the step \[s\].
     pub fn dt(mut self, dt: f64) -> Self {
         self.dt = dt;
         self
@@ -99,7 +99,7 @@ pub struct SceneWorld {
     pub object_collider: ColliderHandle,
     /// Each contact's finger body and ball collider.
     pub fingers: Vec<(RigidBodyHandle, ColliderHandle)>,
-    /// The object's inertia about its COM [kg·m²].
+    /// The object's inertia about its COM \[kg·m²\].
     pub inertia: f64,
 }
 
@@ -109,20 +109,20 @@ impl SceneWorld {
         self.soft.step_world(&mut self.world, &(), &());
     }
 
-    /// The object's rotation θ [rad] (in (−π, π]).
+    /// The object's rotation θ \[rad\] (in (−π, π]).
     #[must_use]
     pub fn theta(&self) -> f64 {
         f(self.world.bodies[self.object].rotation().angle())
     }
 
-    /// The object's angular velocity [rad/s].
+    /// The object's angular velocity \[rad/s\].
     #[must_use]
     pub fn omega(&self) -> f64 {
         f(self.world.bodies[self.object].angvel())
     }
 
     /// Sum of the soft-contact torques on the object in the last step, about
-    /// its COM [N·mm].
+    /// its COM \[N·mm\].
     #[must_use]
     pub fn soft_torque_nmm(&self) -> f64 {
         let t: f64 = self

@@ -19,20 +19,20 @@ use std::f64::consts::PI;
 pub struct ContactSetup {
     /// The fingertip at this contact.
     pub fingertip: Fingertip,
-    /// l: offset of the contact from the COM along the face tangent t [mm].
+    /// l: offset of the contact from the COM along the face tangent t \[mm\].
     pub l: f64,
-    /// h: distance of the face from the COM along its outward normal n [mm], > 0.
+    /// h: distance of the face from the COM along its outward normal n \[mm\], > 0.
     pub h: f64,
-    /// φ(0): material contact angle in the finger frame [rad], in (0, π).
+    /// φ(0): material contact angle in the finger frame \[rad\], in (0, π).
     pub phi0: f64,
-    /// δ_r(0): radial preload deformation [mm], in [0, r).
+    /// δ_r(0): radial preload deformation \[mm\], in [0, r).
     pub delta_r0: f64,
-    /// δ_φ(0): shear preload deformation [rad], in (−π, π).
+    /// δ_φ(0): shear preload deformation \[rad\], in (−π, π).
     pub delta_phi0: f64,
-    /// Polar angle of the face's outward normal n in the object frame [rad].
+    /// Polar angle of the face's outward normal n in the object frame \[rad\].
     /// The closed form does not depend on it; world geometry does.
     pub face_angle: f64,
-    /// The face as a segment: the range (s_min, s_max) [mm] of the tangent
+    /// The face as a segment: the range (s_min, s_max) \[mm\] of the tangent
     /// coordinate s = p·t over the face, if the face is finite.
     pub face_extent: Option<(f64, f64)>,
     /// Friction coefficient μ at this contact, if known (used by (1), (12)).
@@ -64,14 +64,14 @@ impl ContactSetup {
         }
     }
 
-    /// The same contact on the face whose outward normal is at `face_angle` [rad].
+    /// The same contact on the face whose outward normal is at `face_angle` \[rad\].
     #[must_use]
     pub fn with_face_angle(mut self, face_angle: f64) -> Self {
         self.face_angle = face_angle;
         self
     }
 
-    /// The same contact on a finite face spanning `s_min < s < s_max` [mm].
+    /// The same contact on a finite face spanning `s_min < s < s_max` \[mm\].
     #[must_use]
     pub fn with_face_extent(mut self, s_min: f64, s_max: f64) -> Self {
         self.face_extent = Some((s_min, s_max));
@@ -156,7 +156,7 @@ impl ContactSetup {
         self.normal().perp()
     }
 
-    /// Finger centre C = (h + r − δ_r(0)) n + l t [mm] (fixed in the world).
+    /// Finger centre C = (h + r − δ_r(0)) n + l t \[mm\] (fixed in the world).
     #[must_use]
     pub fn finger_centre(&self) -> Vec2 {
         let d0 = self.h + self.fingertip.radius - self.delta_r0;
@@ -182,36 +182,36 @@ pub enum Regime {
 /// The state of one contact at a rotation θ.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ContactState {
-    /// Object rotation θ [rad].
+    /// Object rotation θ \[rad\].
     pub theta: f64,
-    /// r_a(θ) = L cos(β − θ) − h [mm], (28).
+    /// r_a(θ) = L cos(β − θ) − h \[mm\], (28).
     pub r_a: f64,
-    /// δ_r(θ) = r − r_a(θ) [mm], (29); negative is a gap.
+    /// δ_r(θ) = r − r_a(θ) \[mm\], (29); negative is a gap.
     pub delta_r: f64,
-    /// L sin(β − θ) [mm]: the lever arm of F_r in (26), and the contact's
+    /// L sin(β − θ) \[mm\]: the lever arm of F_r in (26), and the contact's
     /// tangent coordinate s on the face.
     pub lever: f64,
-    /// δ_φ(θ) [rad], (30) with (37); `None` when the centre is inside.
+    /// δ_φ(θ) \[rad\], (30) with (37); `None` when the centre is inside.
     pub delta_phi: Option<f64>,
-    /// φ(θ) [rad], (30) with (35); `None` when the centre is inside.
+    /// φ(θ) \[rad\], (30) with (35); `None` when the centre is inside.
     pub phi: Option<f64>,
-    /// F_r(θ) [N], (13); 0 when separated.
+    /// F_r(θ) \[N\], (13); 0 when separated.
     pub f_r: f64,
-    /// F_φ(θ) [N], (14); 0 when separated, `None` where (14) is singular.
+    /// F_φ(θ) \[N\], (14); 0 when separated, `None` where (14) is singular.
     pub f_phi: Option<f64>,
     /// What the contact is doing.
     pub regime: Regime,
 }
 
 impl ContactState {
-    /// ψ = φ − δ_φ [rad]: polar angle of the contact direction in the finger
+    /// ψ = φ − δ_φ \[rad\]: polar angle of the contact direction in the finger
     /// frame, when defined.
     #[must_use]
     pub fn psi(&self) -> Option<f64> {
         Some(self.phi? - self.delta_phi?)
     }
 
-    /// This contact's share of M_r, L sin(β − θ) F_r [N·mm], (26).
+    /// This contact's share of M_r, L sin(β − θ) F_r \[N·mm\], (26).
     #[must_use]
     pub fn moment_r(&self) -> f64 {
         self.lever * self.f_r
@@ -254,7 +254,7 @@ impl Bound {
 /// One end of a valid range of θ.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RangeEnd {
-    /// θ at this end [rad]; the range is open there.
+    /// θ at this end \[rad\]; the range is open there.
     pub theta: f64,
     /// The condition that ends the range here.
     pub bound: Bound,
@@ -262,7 +262,7 @@ pub struct RangeEnd {
     pub contact: usize,
 }
 
-/// An open interval (lo, hi) of θ [rad] around 0 in which every condition holds.
+/// An open interval (lo, hi) of θ \[rad\] around 0 in which every condition holds.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ValidRange {
     /// Lower end.
@@ -295,7 +295,7 @@ impl ValidRange {
         }
     }
 
-    /// hi − lo [rad].
+    /// hi − lo \[rad\].
     #[must_use]
     pub fn width(&self) -> f64 {
         self.hi.theta - self.lo.theta
@@ -306,11 +306,11 @@ impl ValidRange {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SoftContact {
     setup: ContactSetup,
-    /// r − δ_r(0) + h [mm]: normal offset of the finger centre.
+    /// r − δ_r(0) + h \[mm\]: normal offset of the finger centre.
     d0: f64,
-    /// β of (17) [rad].
+    /// β of (17) \[rad\].
     beta: f64,
-    /// L of (18) [mm].
+    /// L of (18) \[mm\].
     big_l: f64,
     /// a = √((L − h)/(L + h)) of (49).
     a: f64,
@@ -318,7 +318,7 @@ pub struct SoftContact {
     kappa: f64,
     /// (x₀ + a)/(x₀ − a), x₀ = tan(β/2): e^{f(0)} up to sign, (36).
     g0: f64,
-    /// (2/3) k_φ π r³ [N·mm].
+    /// (2/3) k_φ π r³ \[N·mm\].
     shear_c: f64,
 }
 
@@ -360,13 +360,13 @@ impl SoftContact {
         &self.setup
     }
 
-    /// β = atan(l / (r − δ_r(0) + h)) [rad], (17).
+    /// β = atan(l / (r − δ_r(0) + h)) \[rad\], (17).
     #[must_use]
     pub fn beta(&self) -> f64 {
         self.beta
     }
 
-    /// L = (r − δ_r(0) + h) / cos β [mm], (18): distance from the COM to the
+    /// L = (r − δ_r(0) + h) / cos β \[mm\], (18): distance from the COM to the
     /// finger centre.
     #[must_use]
     pub fn big_l(&self) -> f64 {
@@ -393,7 +393,7 @@ impl SoftContact {
         v.is_finite().then_some(v)
     }
 
-    /// The state at θ [rad].
+    /// The state at θ \[rad\].
     #[must_use]
     pub fn state(&self, theta: f64) -> ContactState {
         let (s, c) = theta.sin_cos();
@@ -493,7 +493,7 @@ impl SoftContact {
         (c - q6).powi(2) - q6 * q6 - 2.0 / 3.0
     }
 
-    /// d/dθ of this contact's term of M_r (26) [N·mm/rad], exactly:
+    /// d/dθ of this contact's term of M_r (26) \[N·mm/rad\], exactly:
     /// 3 k_r π L² δ_r g(θ) while touching, 0 when separated.
     ///
     /// The paper prints (42) with the prefactor k_r π δ_r / 3 instead of
@@ -509,7 +509,7 @@ impl SoftContact {
         3.0 * k_r * PI * self.big_l * self.big_l * s.delta_r * self.lemma1_g(theta)
     }
 
-    /// (42) exactly as printed: (k_r π δ_r / 3) g(θ) [N·mm/rad]. Wrong by the
+    /// (42) exactly as printed: (k_r π δ_r / 3) g(θ) \[N·mm/rad\]. Wrong by the
     /// factor 1/(9 L²); kept to show the difference.
     #[must_use]
     pub fn dmoment_r_dtheta_as_printed(&self, theta: f64) -> f64 {
@@ -534,7 +534,7 @@ impl SoftContact {
         Some(dphi * ((2.0 * phi - PI) * (state.r_a + h) - state.lever * w) + w * h)
     }
 
-    /// dF_φ/dθ [N/rad] by (52): (2/3) k_φ π r³ / (r_a φ (π − φ))² × (51)'s
+    /// dF_φ/dθ \[N/rad\] by (52): (2/3) k_φ π r³ / (r_a φ (π − φ))² × (51)'s
     /// braced factor. Where touching (0 when separated).
     #[must_use]
     pub fn dshear_dtheta(&self, state: &ContactState) -> Option<f64> {

@@ -17,11 +17,11 @@ use std::f64::consts::PI;
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Fingertip {
-    /// Fingertip radius r [mm].
+    /// Fingertip radius r \[mm\].
     pub radius: f64,
-    /// Radial stiffness coefficient k_r [N/mm²] of (13).
+    /// Radial stiffness coefficient k_r \[N/mm²\] of (13).
     pub k_r: f64,
-    /// Angular (shear) stiffness coefficient k_φ [N/mm²] of (14).
+    /// Angular (shear) stiffness coefficient k_φ \[N/mm²\] of (14).
     pub k_phi: f64,
 }
 
@@ -29,9 +29,9 @@ pub struct Fingertip {
 /// (x_C along the contact normal into the object, y_C = x_C turned by +90°).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ContactForces {
-    /// Radial force F_r [N] along x_C, (13).
+    /// Radial force F_r \[N\] along x_C, (13).
     pub f_r: f64,
-    /// Shear force F_φ [N] along y_C, (14).
+    /// Shear force F_φ \[N\] along y_C, (14).
     pub f_phi: f64,
 }
 
@@ -49,13 +49,13 @@ pub enum ForceDomain {
 /// Partial derivatives of (13)–(14) at one state.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ForceJacobian {
-    /// ∂F_r/∂δ_r [N/mm].
+    /// ∂F_r/∂δ_r \[N/mm\].
     pub df_r_ddelta_r: f64,
-    /// ∂F_φ/∂δ_r [N/mm].
+    /// ∂F_φ/∂δ_r \[N/mm\].
     pub df_phi_ddelta_r: f64,
-    /// ∂F_φ/∂φ [N/rad].
+    /// ∂F_φ/∂φ \[N/rad\].
     pub df_phi_dphi: f64,
-    /// ∂F_φ/∂δ_φ [N/rad].
+    /// ∂F_φ/∂δ_φ \[N/rad\].
     pub df_phi_ddelta_phi: f64,
 }
 
@@ -83,13 +83,13 @@ impl Fingertip {
         Ok(())
     }
 
-    /// The constant (2/3) k_φ π r³ [N·mm] of (14).
+    /// The constant (2/3) k_φ π r³ \[N·mm\] of (14).
     #[must_use]
     pub fn shear_coefficient(&self) -> f64 {
         2.0 / 3.0 * self.k_phi * PI * self.radius.powi(3)
     }
 
-    /// Radial force (13): F_r = k_r π δ_r² [N] for δ_r > 0, and 0 when the
+    /// Radial force (13): F_r = k_r π δ_r² \[N\] for δ_r > 0, and 0 when the
     /// contact is lost (δ_r ≤ 0).
     #[must_use]
     pub fn radial_force(&self, delta_r: f64) -> f64 {
@@ -102,7 +102,7 @@ impl Fingertip {
 
     /// Shear force (14):
     ///
-    /// F_φ = (2/3) k_φ π r³ · δ_φ / (φ (π − φ)) · 1 / (r − δ_r)  [N],
+    /// F_φ = (2/3) k_φ π r³ · δ_φ / (φ (π − φ)) · 1 / (r − δ_r)  \[N\],
     ///
     /// with φ and δ_φ in rad and δ_r in mm. A lost contact (δ_r ≤ 0) gives 0.
     /// Outside its domain (φ ∉ (0, π) or δ_r ≥ r) the law is singular and
@@ -121,7 +121,7 @@ impl Fingertip {
         Ok(self.shear_coefficient() * delta_phi / (phi * (PI - phi) * r_a))
     }
 
-    /// Both components of (13)–(14) at the state (δ_r [mm], φ [rad], δ_φ [rad]).
+    /// Both components of (13)–(14) at the state (δ_r \[mm\], φ \[rad\], δ_φ \[rad\]).
     pub fn forces(
         &self,
         delta_r: f64,

@@ -13,24 +13,24 @@ use std::f64::consts::PI;
 /// One measurement: a deformation state and the forces measured there.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Sample {
-    /// δ_r [mm].
+    /// δ_r \[mm\].
     pub delta_r: f64,
-    /// φ [rad].
+    /// φ \[rad\].
     pub phi: f64,
-    /// δ_φ [rad].
+    /// δ_φ \[rad\].
     pub delta_phi: f64,
-    /// Measured F_r [N].
+    /// Measured F_r \[N\].
     pub f_r: f64,
-    /// Measured F_φ [N].
+    /// Measured F_φ \[N\].
     pub f_phi: f64,
 }
 
 /// The fitted coefficient of one law with its goodness of fit.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LineFit {
-    /// The coefficient [N/mm²].
+    /// The coefficient \[N/mm²\].
     pub k: f64,
-    /// Root-mean-square residual [N].
+    /// Root-mean-square residual \[N\].
     pub rms: f64,
     /// Coefficient of determination, 1 − SS_res / SS_tot with SS_tot about
     /// the mean force (can be negative for a poor fit through the origin).
@@ -49,7 +49,7 @@ pub struct StiffnessFit {
 }
 
 impl StiffnessFit {
-    /// The fitted fingertip of radius `radius` [mm].
+    /// The fitted fingertip of radius `radius` \[mm\].
     #[must_use]
     pub fn fingertip(&self, radius: f64) -> Fingertip {
         Fingertip {
@@ -89,7 +89,7 @@ fn line_fit(xy: &[(f64, f64)], what: &str) -> Result<LineFit, InputError> {
     })
 }
 
-/// Fits k_r and k_φ to `samples` for a fingertip of radius `radius` [mm].
+/// Fits k_r and k_φ to `samples` for a fingertip of radius `radius` \[mm\].
 /// Each sample must have 0 < δ_r < r and 0 < φ < π; errors name the sample.
 pub fn fit_stiffness(samples: &[Sample], radius: f64) -> Result<StiffnessFit, InputError> {
     positive("radius", radius)?;

@@ -7,7 +7,7 @@ use crate::error::InputError;
 use crate::hard::HardContact;
 use serde::{Deserialize, Serialize};
 
-/// The moments of (25)–(27) at one θ [N·mm].
+/// The moments of (25)–(27) at one θ \[N·mm\].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Moments {
     /// M_r(θ) = Σ L_i sin(β_i − θ) F_r,i(θ), (26).
@@ -22,11 +22,11 @@ pub struct Moments {
 /// velocity ω₀: the motion of I θ″ = M(θ).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ReleasePrediction {
-    /// Period of the oscillation [s].
+    /// Period of the oscillation \[s\].
     pub period_s: f64,
-    /// Smallest θ reached [rad].
+    /// Smallest θ reached \[rad\].
     pub theta_min: f64,
-    /// Largest θ reached [rad].
+    /// Largest θ reached \[rad\].
     pub theta_max: f64,
     /// Whether the motion leaves the valid range (a contact is lost there, and
     /// a simulation cannot restore its preload when it comes back).
@@ -36,7 +36,7 @@ pub struct ReleasePrediction {
 /// Everything the closed form says at one θ.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GraspState {
-    /// Object rotation θ [rad].
+    /// Object rotation θ \[rad\].
     pub theta: f64,
     /// Per-contact states, in the order of the contacts.
     pub contacts: Vec<ContactState>,
@@ -89,7 +89,7 @@ impl Grasp {
         self.range
     }
 
-    /// Everything at θ [rad].
+    /// Everything at θ \[rad\].
     #[must_use]
     pub fn state(&self, theta: f64) -> GraspState {
         let (s, c) = theta.sin_cos();
@@ -107,7 +107,7 @@ impl Grasp {
         }
     }
 
-    /// M_r, M_φ and M at θ [rad], when every contact's force is defined.
+    /// M_r, M_φ and M at θ \[rad\], when every contact's force is defined.
     #[must_use]
     pub fn moments(&self, theta: f64) -> Option<Moments> {
         let (s, c) = theta.sin_cos();
@@ -143,13 +143,13 @@ impl Grasp {
         m
     }
 
-    /// M(θ) [N·mm], (25), when defined.
+    /// M(θ) \[N·mm\], (25), when defined.
     #[must_use]
     pub fn moment(&self, theta: f64) -> Option<f64> {
         self.moments(theta).map(|m| m.m)
     }
 
-    /// dM/dθ [N·mm/rad] at θ, exactly: the corrected (42) for M_r and −h (52)
+    /// dM/dθ \[N·mm/rad\] at θ, exactly: the corrected (42) for M_r and −h (52)
     /// for M_φ. `None` where a shear force is undefined.
     #[must_use]
     pub fn moment_derivative(&self, theta: f64) -> Option<f64> {
@@ -161,15 +161,15 @@ impl Grasp {
         Some(d)
     }
 
-    /// The linear rotational stiffness K = −dM/dθ at θ = 0 [N·mm/rad].
+    /// The linear rotational stiffness K = −dM/dθ at θ = 0 \[N·mm/rad\].
     /// K > 0 means restoring.
     #[must_use]
     pub fn stiffness(&self) -> Option<f64> {
         self.moment_derivative(0.0).map(|d| -d)
     }
 
-    /// Period of small oscillations, 2π √(I / K) [s], for an inertia I
-    /// [kg·mm²] about the COM. `None` unless K > 0.
+    /// Period of small oscillations, 2π √(I / K) \[s\], for an inertia I
+    /// \[kg·mm²\] about the COM. `None` unless K > 0.
     ///
     /// Units: I/K is in kg·mm²/(N·mm) = 10⁻³ s².
     #[must_use]
@@ -178,7 +178,7 @@ impl Grasp {
         (k > 0.0 && inertia > 0.0).then(|| std::f64::consts::TAU * (1e-3 * inertia / k).sqrt())
     }
 
-    /// Potential energy V(θ) = −∫₀^θ M(θ′) dθ′ [N·mm], by 8-point
+    /// Potential energy V(θ) = −∫₀^θ M(θ′) dθ′ \[N·mm\], by 8-point
     /// Gauss–Legendre quadrature on 32 panels (M is smooth inside the valid
     /// range; the rule is exact there to rounding). `None` where M is undefined.
     #[must_use]
@@ -208,13 +208,13 @@ impl Grasp {
     }
 
     /// The release of the object at θ = 0 with angular velocity `omega0`
-    /// [rad/s], for an inertia [kg·mm²] about the COM: I θ″ = M(θ) integrated
+    /// \[rad/s\], for an inertia \[kg·mm²\] about the COM: I θ″ = M(θ) integrated
     /// by classical Runge–Kutta with 20 000 steps per small-oscillation period
     /// (local error ~(ω h)⁵, far below 1e-9 of the period), until θ comes
     /// back through 0 in the starting direction. `None` unless K > 0,
     /// ω₀ ≠ 0 and M stays defined.
     ///
-    /// Units: θ″ [rad/s²] = 10³ M [N·mm] / I [kg·mm²].
+    /// Units: θ″ \[rad/s²\] = 10³ M \[N·mm\] / I \[kg·mm²\].
     #[must_use]
     pub fn release_prediction(&self, inertia: f64, omega0: f64) -> Option<ReleasePrediction> {
         let t_small = self.small_oscillation_period(inertia)?;
@@ -292,7 +292,7 @@ fn moments_of(contacts: &[SoftContact], states: &[ContactState]) -> Option<Momen
     Some(m)
 }
 
-/// The root in [0, h] of the cubic Hermite interpolant through (0, y0, d0)
+/// The root in \[0, h\] of the cubic Hermite interpolant through (0, y0, d0)
 /// and (h, y1, d1), where y0 and y1 bracket 0; by bisection.
 fn hermite_root(y0: f64, d0: f64, y1: f64, d1: f64, h: f64) -> f64 {
     let at = |s: f64| {

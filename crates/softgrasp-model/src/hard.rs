@@ -2,22 +2,22 @@
 //! (6)/(8), Theorem 1 (9), the per-contact condition (10) and the friction
 //! angles (11)–(12).
 //!
-//! Vectors are in the object frame Σ_O at θ = 0: p_i [mm] from the COM to the
-//! contact, f_i [N] the force on the object, n_i the outward face normal.
+//! Vectors are in the object frame Σ_O at θ = 0: p_i \[mm\] from the COM to the
+//! contact, f_i \[N\] the force on the object, n_i the outward face normal.
 
 use crate::vec2::Vec2;
 use crate::verdict::Verdict;
 use serde::{Deserialize, Serialize};
 
-/// Standard gravity g [m/s²], used for the weight m g in (2).
+/// Standard gravity g \[m/s²\], used for the weight m g in (2).
 pub const STANDARD_GRAVITY: f64 = 9.806_65;
 
 /// One hard-finger contact: where it is, what it pushes, on which face.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct HardContact {
-    /// p_i: contact point relative to the COM [mm].
+    /// p_i: contact point relative to the COM \[mm\].
     pub point: Vec2,
-    /// f_i: contact force on the object [N].
+    /// f_i: contact force on the object \[N\].
     pub force: Vec2,
     /// Outward unit normal of the face at the contact.
     pub normal: Vec2,
@@ -28,13 +28,13 @@ pub struct HardContact {
 /// The residuals of the equilibrium equations (2)–(3).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EquilibriumResidual {
-    /// f_1 + f_2 + … + (0, −m g) [N], (2). Zero in equilibrium.
+    /// f_1 + f_2 + … + (0, −m g) \[N\], (2). Zero in equilibrium.
     pub force: Vec2,
-    /// Σ [p_i ×] f_i [N·mm], (3). Zero in equilibrium.
+    /// Σ \[p_i ×\] f_i \[N·mm\], (3). Zero in equilibrium.
     pub moment: f64,
 }
 
-/// (2)–(3): net force with the weight of `mass` [kg], and net moment.
+/// (2)–(3): net force with the weight of `mass` \[kg\], and net moment.
 #[must_use]
 pub fn equilibrium_residual(contacts: &[HardContact], mass: f64) -> EquilibriumResidual {
     let mut force = Vec2::new(0.0, -mass * STANDARD_GRAVITY);
@@ -46,8 +46,8 @@ pub fn equilibrium_residual(contacts: &[HardContact], mass: f64) -> EquilibriumR
     EquilibriumResidual { force, moment }
 }
 
-/// The hard-finger moment (6), M_h(θ) = Σ [(R(θ) p_i) ×] f_i [N·mm], with
-/// the forces f_i held invariant while the object turns by θ [rad].
+/// The hard-finger moment (6), M_h(θ) = Σ \[(R(θ) p_i) ×\] f_i \[N·mm\], with
+/// the forces f_i held invariant while the object turns by θ \[rad\].
 #[must_use]
 pub fn moment(contacts: &[HardContact], theta: f64) -> f64 {
     contacts
@@ -56,14 +56,14 @@ pub fn moment(contacts: &[HardContact], theta: f64) -> f64 {
         .sum()
 }
 
-/// The hard-finger moment in the form (8), −(Σ p_iᵀ f_i) sin θ [N·mm], which
+/// The hard-finger moment in the form (8), −(Σ p_iᵀ f_i) sin θ \[N·mm\], which
 /// equals (6) when the moment balance (3) holds.
 #[must_use]
 pub fn moment_in_equilibrium(contacts: &[HardContact], theta: f64) -> f64 {
     -sum_p_dot_f(contacts) * theta.sin()
 }
 
-/// Σ p_iᵀ f_i [N·mm], the quantity of (8) and (9).
+/// Σ p_iᵀ f_i \[N·mm\], the quantity of (8) and (9).
 #[must_use]
 pub fn sum_p_dot_f(contacts: &[HardContact]) -> f64 {
     contacts.iter().map(|c| c.point.dot(c.force)).sum()
@@ -72,7 +72,7 @@ pub fn sum_p_dot_f(contacts: &[HardContact]) -> f64 {
 /// Evidence for Theorem 1.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Theorem1Evidence {
-    /// Σ p_iᵀ f_i [N·mm]; (9) asks for > 0.
+    /// Σ p_iᵀ f_i \[N·mm\]; (9) asks for > 0.
     pub sum_p_dot_f: f64,
 }
 
@@ -87,7 +87,7 @@ pub fn theorem1(contacts: &[HardContact]) -> Verdict<Theorem1Evidence> {
 /// Evidence for the per-contact condition (10).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Condition10Evidence {
-    /// p_iᵀ f_i [N·mm] for each contact; (10) asks each to be > 0.
+    /// p_iᵀ f_i \[N·mm\] for each contact; (10) asks each to be > 0.
     pub p_dot_f: Vec<f64>,
 }
 
@@ -102,9 +102,9 @@ pub fn condition10(contacts: &[HardContact]) -> Verdict<Condition10Evidence> {
 /// Evidence for the friction cone at one contact.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FrictionConeEvidence {
-    /// Normal component f·e_n [N], e_n the inward normal (−n); > 0 pushes.
+    /// Normal component f·e_n \[N\], e_n the inward normal (−n); > 0 pushes.
     pub normal: f64,
-    /// Tangential component f·t [N].
+    /// Tangential component f·t \[N\].
     pub tangential: f64,
     /// μ.
     pub mu: f64,
@@ -135,9 +135,9 @@ pub fn friction_cone(force: Vec2, normal: Vec2, mu: f64) -> Verdict<FrictionCone
 /// Evidence for (11)–(12) at one contact.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Condition12Evidence {
-    /// γ_f = atan μ [rad], (11).
+    /// γ_f = atan μ \[rad\], (11).
     pub gamma_f: f64,
-    /// γ_m = atan(h / |l|) [rad], (11): the tilt from the contact normal, toward
+    /// γ_m = atan(h / |l|) \[rad\], (11): the tilt from the contact normal, toward
     /// sign(l)·t, beyond which (10) holds.
     pub gamma_m: f64,
     /// h / |l|: the smallest μ for which (12) holds.
@@ -146,8 +146,8 @@ pub struct Condition12Evidence {
     pub mu: f64,
 }
 
-/// γ_m = atan(h / |l|) [rad] and the μ it requires, h / |l|, for a contact at
-/// offsets (l, h) [mm]. With l = 0 no friction suffices (γ_m = π/2, μ = ∞).
+/// γ_m = atan(h / |l|) \[rad\] and the μ it requires, h / |l|, for a contact at
+/// offsets (l, h) \[mm\]. With l = 0 no friction suffices (γ_m = π/2, μ = ∞).
 #[must_use]
 pub fn gamma_m(l: f64, h: f64) -> (f64, f64) {
     let mu_required = if l == 0.0 { f64::INFINITY } else { h / l.abs() };

@@ -18,18 +18,18 @@
 //! | field | meaning | allowed |
 //! |---|---|---|
 //! | `name` | label for reports | optional string |
-//! | `finger` | fingertip `{radius, k_r, k_phi}` [mm, N/mm², N/mm²] | each > 0; optional if every contact has its own |
-//! | `object.mass` | m [kg] | > 0 |
-//! | `object.height` | extent along y [mm]; top and bottom faces at ±height/2 | > 0; required without `polygon` |
-//! | `object.width` | extent along x [mm] | > 0; must equal the sum of the h of the faces at 0° and 180° |
-//! | `object.polygon` | CCW vertices `[[x, y], …]` [mm] relative to the COM, replacing the rectangle | strictly convex, COM inside |
-//! | `object.inertia` | about the COM [kg·mm²] | > 0; default: uniform density over the shape |
-//! | `contacts[i].l` | offset along the face tangent t = k × n [mm] | inside the face |
-//! | `contacts[i].h` | distance of the face from the COM [mm] | > 0, and the face's actual distance |
-//! | `contacts[i].phi0_deg` | φ(0) [deg] | in (0, 180) |
-//! | `contacts[i].delta_r0` | δ_r(0) [mm] | in [0, r) |
-//! | `contacts[i].delta_phi0_deg` | δ_φ(0) [deg] | in (−180, 180) |
-//! | `contacts[i].face_deg` | direction of the face's outward normal at θ = 0 [deg] | default 0 for the first contact, 180 for the second; required for more |
+//! | `finger` | fingertip `{radius, k_r, k_phi}` \[mm, N/mm², N/mm²\] | each > 0; optional if every contact has its own |
+//! | `object.mass` | m \[kg\] | > 0 |
+//! | `object.height` | extent along y \[mm\]; top and bottom faces at ±height/2 | > 0; required without `polygon` |
+//! | `object.width` | extent along x \[mm\] | > 0; must equal the sum of the h of the faces at 0° and 180° |
+//! | `object.polygon` | CCW vertices `[\[x, y\], …]` \[mm\] relative to the COM, replacing the rectangle | strictly convex, COM inside |
+//! | `object.inertia` | about the COM \[kg·mm²\] | > 0; default: uniform density over the shape |
+//! | `contacts[i].l` | offset along the face tangent t = k × n \[mm\] | inside the face |
+//! | `contacts[i].h` | distance of the face from the COM \[mm\] | > 0, and the face's actual distance |
+//! | `contacts[i].phi0_deg` | φ(0) \[deg\] | in (0, 180) |
+//! | `contacts[i].delta_r0` | δ_r(0) \[mm\] | in [0, r) |
+//! | `contacts[i].delta_phi0_deg` | δ_φ(0) \[deg\] | in (−180, 180) |
+//! | `contacts[i].face_deg` | direction of the face's outward normal at θ = 0 \[deg\] | default 0 for the first contact, 180 for the second; required for more |
 //! | `contacts[i].finger` | this contact's own fingertip | as `finger` |
 //! | `contacts[i].mu` | friction coefficient μ | ≥ 0 |
 //!
@@ -66,18 +66,18 @@ pub struct SceneFile {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObjectSpec {
-    /// m [kg].
+    /// m \[kg\].
     pub mass: f64,
-    /// Extent along y [mm].
+    /// Extent along y \[mm\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub height: Option<f64>,
-    /// Extent along x [mm].
+    /// Extent along x \[mm\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub width: Option<f64>,
-    /// CCW vertices relative to the COM [mm].
+    /// CCW vertices relative to the COM \[mm\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub polygon: Option<Vec<[f64; 2]>>,
-    /// Moment of inertia about the COM [kg·mm²].
+    /// Moment of inertia about the COM \[kg·mm²\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub inertia: Option<f64>,
 }
@@ -86,17 +86,17 @@ pub struct ObjectSpec {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ContactSpec {
-    /// l [mm].
+    /// l \[mm\].
     pub l: f64,
-    /// h [mm].
+    /// h \[mm\].
     pub h: f64,
-    /// φ(0) [deg].
+    /// φ(0) \[deg\].
     pub phi0_deg: f64,
-    /// δ_r(0) [mm].
+    /// δ_r(0) \[mm\].
     pub delta_r0: f64,
-    /// δ_φ(0) [deg].
+    /// δ_φ(0) \[deg\].
     pub delta_phi0_deg: f64,
-    /// Direction of the face's outward normal [deg].
+    /// Direction of the face's outward normal \[deg\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub face_deg: Option<f64>,
     /// This contact's own fingertip.
@@ -112,11 +112,11 @@ pub struct ContactSpec {
 pub struct Scene {
     /// Label.
     pub name: String,
-    /// Object mass m [kg].
+    /// Object mass m \[kg\].
     pub mass: f64,
-    /// Moment of inertia about the COM [kg·mm²].
+    /// Moment of inertia about the COM \[kg·mm²\].
     pub inertia: f64,
-    /// Object outline, CCW, COM at the origin [mm].
+    /// Object outline, CCW, COM at the origin \[mm\].
     pub polygon: Vec<Vec2>,
     /// Contacts in model units (rad, mm).
     pub contacts: Vec<ContactSetup>,
@@ -140,7 +140,7 @@ pub const PRESETS: [(&str, &str); 3] = [
 /// Relative tolerance for "equal" lengths typed in a file (a width against
 /// two h, a contact's h against its edge).
 const LENGTH_TOL: f64 = 1e-9;
-/// Tolerance for a polygon edge's normal against `face_deg` [rad]: vertices
+/// Tolerance for a polygon edge's normal against `face_deg` \[rad\]: vertices
 /// typed to ~9 digits give normals good to ~1e-9 rad.
 const ANGLE_TOL: f64 = 1e-7;
 
@@ -370,7 +370,7 @@ fn contact_setup(spec: &SceneFile, i: usize, c: &ContactSpec) -> Result<ContactS
     })
 }
 
-/// A direction [rad] for a message, in degrees in [0, 360), rounded to 1e-9
+/// A direction \[rad\] for a message, in degrees in [0, 360), rounded to 1e-9
 /// deg so that 30° does not print as 29.999999999999996.
 fn show_deg(angle: f64) -> String {
     let d = (angle.to_degrees().rem_euclid(360.0) * 1e9).round() / 1e9;
@@ -654,8 +654,8 @@ fn polygon(
     Ok((v, edges))
 }
 
-/// Moment of inertia about the origin [kg·mm²] of a polygon of uniform
-/// density and total mass `mass` [kg] (the centroid's inertia plus m d²).
+/// Moment of inertia about the origin \[kg·mm²\] of a polygon of uniform
+/// density and total mass `mass` \[kg\] (the centroid's inertia plus m d²).
 #[must_use]
 pub fn uniform_inertia(polygon: &[Vec2], mass: f64) -> f64 {
     let n = polygon.len();

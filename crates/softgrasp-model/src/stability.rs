@@ -30,9 +30,9 @@ pub fn interior_samples(range: &ValidRange, n: usize) -> Vec<f64> {
 /// Evidence for Lemma 1 at one contact.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Lemma1Evidence {
-    /// The largest d/dθ of the contact's M_r term over the range [N·mm/rad]; ≤ 0 required.
+    /// The largest d/dθ of the contact's M_r term over the range \[N·mm/rad\]; ≤ 0 required.
     pub max_dmoment_r: f64,
-    /// Where it is attained [rad].
+    /// Where it is attained \[rad\].
     pub at_theta: f64,
     /// g(θ_u) of (44), or of (46) when (r + h)/L > 1.
     pub g_upper: f64,
@@ -105,9 +105,9 @@ pub fn lemma2(contact: &SoftContact, range: &ValidRange) -> Verdict<Lemma2Eviden
 /// Evidence for Theorem 2's condition (51) at one contact.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Theorem2Evidence {
-    /// The smallest left-hand side of (51) over the range [rad²·mm]; > 0 required.
+    /// The smallest left-hand side of (51) over the range \[rad²·mm\]; > 0 required.
     pub min_lhs: f64,
-    /// Where it is attained [rad].
+    /// Where it is attained \[rad\].
     pub at_theta: f64,
     /// The left-hand side of (51) at θ = 0.
     pub lhs_at_zero: f64,
@@ -142,11 +142,11 @@ pub fn theorem2_condition(contact: &SoftContact, range: &ValidRange) -> Verdict<
 /// Evidence for the moment stability (5) over the range.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MomentStabilityEvidence {
-    /// The largest M(θ)/θ over the sampled range [N·mm/rad]; (5) needs < 0.
+    /// The largest M(θ)/θ over the sampled range \[N·mm/rad\]; (5) needs < 0.
     pub max_m_over_theta: f64,
-    /// Where it is attained [rad].
+    /// Where it is attained \[rad\].
     pub at_theta: f64,
-    /// M(0) [N·mm]; a grasp with M(0) ≠ 0 is not in equilibrium.
+    /// M(0) \[N·mm\]; a grasp with M(0) ≠ 0 is not in equilibrium.
     pub m_at_zero: f64,
 }
 
@@ -181,9 +181,9 @@ pub fn moment_stability(grasp: &Grasp) -> Verdict<MomentStabilityEvidence> {
 pub struct StabilityReport {
     /// The grasp's valid range.
     pub range: ValidRange,
-    /// M(0) [N·mm].
+    /// M(0) \[N·mm\].
     pub m_at_zero: f64,
-    /// K = −dM/dθ at 0 [N·mm/rad].
+    /// K = −dM/dθ at 0 \[N·mm/rad\].
     pub stiffness: Option<f64>,
     /// Lemma 1 per contact.
     pub lemma1: Vec<Verdict<Lemma1Evidence>>,
@@ -212,11 +212,11 @@ pub struct StabilityReport {
     pub equilibrium_without_weight: EquilibriumResidual,
 }
 
-/// Tolerance on |M(0)| [N·mm], relative to Σ|terms|, for calling a grasp
+/// Tolerance on |M(0)| \[N·mm\], relative to Σ|terms|, for calling a grasp
 /// balanced in Theorem 2: rounding of a few operations per contact.
 pub const BALANCE_TOLERANCE: f64 = 1e-9;
 
-/// Every verdict for `grasp`, with the weight of `mass` [kg] in (2).
+/// Every verdict for `grasp`, with the weight of `mass` \[kg\] in (2).
 #[must_use]
 pub fn report(grasp: &Grasp, mass: f64) -> StabilityReport {
     let range = grasp.valid_range();

@@ -23,7 +23,7 @@ impl Vec2 {
         Self { x, y }
     }
 
-    /// The unit vector at polar angle `angle` [rad], counter-clockwise from +x.
+    /// The unit vector at polar angle `angle` \[rad\], counter-clockwise from +x.
     #[must_use]
     pub fn from_angle(angle: f64) -> Self {
         let (s, c) = angle.sin_cos();
@@ -37,7 +37,7 @@ impl Vec2 {
     }
 
     /// The 2D cross product `self × other` (the z component), which is the
-    /// paper's `[self ×] other` of (4).
+    /// paper's `\[self ×\] other` of (4).
     #[must_use]
     pub fn cross(self, other: Self) -> f64 {
         self.x * other.y - self.y * other.x
@@ -52,7 +52,7 @@ impl Vec2 {
         }
     }
 
-    /// This vector turned counter-clockwise by `angle` [rad]: `R(angle) self`.
+    /// This vector turned counter-clockwise by `angle` \[rad\]: `R(angle) self`.
     #[must_use]
     pub fn rotated(self, angle: f64) -> Self {
         let (s, c) = angle.sin_cos();
@@ -68,7 +68,7 @@ impl Vec2 {
         self.x.hypot(self.y)
     }
 
-    /// Polar angle in (−π, π] [rad].
+    /// Polar angle in (−π, π] \[rad\].
     #[must_use]
     pub fn angle(self) -> f64 {
         self.y.atan2(self.x)

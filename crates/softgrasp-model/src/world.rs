@@ -20,15 +20,15 @@ use thiserror::Error;
 pub struct WorldContact {
     /// The fingertip.
     pub fingertip: Fingertip,
-    /// Finger centre C [mm], fixed in the world.
+    /// Finger centre C \[mm\], fixed in the world.
     pub centre: Vec2,
-    /// Orientation of the finger frame Σ_F in the world [rad].
+    /// Orientation of the finger frame Σ_F in the world \[rad\].
     pub frame_angle: f64,
     /// Outward face normal n in the object frame (unit).
     pub face_normal: Vec2,
-    /// Distance h of the face line from the COM [mm].
+    /// Distance h of the face line from the COM \[mm\].
     pub h: f64,
-    /// Material contact angle φ at θ = 0 [rad].
+    /// Material contact angle φ at θ = 0 \[rad\].
     pub phi0: f64,
 }
 
@@ -147,46 +147,46 @@ impl WorldContact {
 /// One contact's state in world geometry.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WorldContactState {
-    /// Contact point (foot of the perpendicular) in the world [mm].
+    /// Contact point (foot of the perpendicular) in the world \[mm\].
     pub point: Vec2,
-    /// Force on the object [N].
+    /// Force on the object \[N\].
     pub force: Vec2,
-    /// Torque of `force` about the COM, p × F [N·mm].
+    /// Torque of `force` about the COM, p × F \[N·mm\].
     pub torque: f64,
-    /// Torque of the radial part alone [N·mm].
+    /// Torque of the radial part alone \[N·mm\].
     pub torque_r: f64,
-    /// Torque of the shear part alone [N·mm].
+    /// Torque of the shear part alone \[N·mm\].
     pub torque_phi: f64,
-    /// Distance from the finger centre to the contact [mm].
+    /// Distance from the finger centre to the contact \[mm\].
     pub r_a: f64,
-    /// δ_r = r − r_a [mm].
+    /// δ_r = r − r_a \[mm\].
     pub delta_r: f64,
-    /// Tangent coordinate of the contact on the face, object frame [mm].
+    /// Tangent coordinate of the contact on the face, object frame \[mm\].
     pub s: f64,
-    /// Material angle φ [rad].
+    /// Material angle φ \[rad\].
     pub phi: f64,
-    /// Geometric angle ψ of the contact direction in the finger frame [rad].
+    /// Geometric angle ψ of the contact direction in the finger frame \[rad\].
     pub psi: f64,
-    /// Shear δ_φ = φ − ψ [rad].
+    /// Shear δ_φ = φ − ψ \[rad\].
     pub delta_phi: f64,
-    /// F_r [N].
+    /// F_r \[N\].
     pub f_r: f64,
-    /// F_φ [N].
+    /// F_φ \[N\].
     pub f_phi: f64,
 }
 
 /// The state of a whole grasp in world geometry.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WorldState {
-    /// Object rotation θ [rad].
+    /// Object rotation θ \[rad\].
     pub theta: f64,
     /// Per-contact states.
     pub contacts: Vec<WorldContactState>,
-    /// Total torque about the COM [N·mm]: M(θ).
+    /// Total torque about the COM \[N·mm\]: M(θ).
     pub torque: f64,
-    /// Torque of the radial forces [N·mm]: M_r(θ).
+    /// Torque of the radial forces \[N·mm\]: M_r(θ).
     pub torque_r: f64,
-    /// Torque of the shear forces [N·mm]: M_φ(θ).
+    /// Torque of the shear forces \[N·mm\]: M_φ(θ).
     pub torque_phi: f64,
 }
 
@@ -196,13 +196,13 @@ pub enum WorldError {
     /// The finger centre reached the face on the way to θ.
     #[error("the finger centre reaches the face at theta = {theta} rad")]
     CentreInside {
-        /// Where [rad].
+        /// Where \[rad\].
         theta: f64,
     },
     /// The force law is singular at the state reached.
     #[error("the force law is singular at theta = {theta} rad: {domain:?}")]
     Domain {
-        /// Where [rad].
+        /// Where \[rad\].
         theta: f64,
         /// Why.
         domain: ForceDomain,
@@ -210,7 +210,7 @@ pub enum WorldError {
     /// The rolling integral did not settle.
     #[error("the rolling integral did not converge at theta = {theta} rad")]
     NotConverged {
-        /// Where [rad].
+        /// Where \[rad\].
         theta: f64,
     },
 }
@@ -231,7 +231,7 @@ impl WorldGrasp {
         }
     }
 
-    /// The grasp with the object turned by θ [rad].
+    /// The grasp with the object turned by θ \[rad\].
     pub fn evaluate(&self, theta: f64) -> Result<WorldState, WorldError> {
         let contacts = self
             .contacts

@@ -5,7 +5,7 @@
 use softgrasp_model::Fingertip;
 use std::f64::consts::PI;
 
-/// Gauss-Legendre nodes and weights on [−1, 1], by Newton's method on the
+/// Gauss-Legendre nodes and weights on \[−1, 1\], by Newton's method on the
 /// Legendre polynomial P_n from the Chebyshev-like first guesses.
 fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
     let nf = n as f64;

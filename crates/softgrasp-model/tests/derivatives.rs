@@ -17,7 +17,7 @@ use softgrasp_model::stability;
 use softgrasp_model::{ContactSetup, Fingertip, Grasp, Scene, SoftContact};
 use std::f64::consts::PI;
 
-/// FD step [rad], see the file header.
+/// FD step \[rad\], see the file header.
 const STEP: f64 = 1e-5;
 /// Relative FD tolerance, see the file header.
 const FD_REL: f64 = 1e-6;

@@ -55,7 +55,7 @@ fn grid() -> Vec<(f64, f64, f64)> {
     g
 }
 
-/// Samples of the model with additive Gaussian noise σ_r, σ_φ [N].
+/// Samples of the model with additive Gaussian noise σ_r, σ_φ \[N\].
 fn samples(sigma_r: f64, sigma_phi: f64, seed: u64) -> Vec<Sample> {
     let mut noise = Normal(seed);
     grid()

@@ -6,8 +6,8 @@ use softgrasp_model::world::WorldGrasp;
 use softgrasp_model::{Bound, Regime, Scene, hard};
 use std::f64::consts::PI;
 
-/// One row of the reference table: scene, θ [deg], M, M_r, M_φ, M_h [N·mm],
-/// F_r1, F_φ1 [N].
+/// One row of the reference table: scene, θ \[deg\], M, M_r, M_φ, M_h \[N·mm\],
+/// F_r1, F_φ1 \[N\].
 struct Row {
     preset: &'static str,
     theta_deg: f64,
@@ -294,7 +294,7 @@ fn valid_ranges_end_where_one_finger_loses_contact() {
     }
 }
 
-/// Central difference of M at 0 with step `step` [rad].
+/// Central difference of M at 0 with step `step` \[rad\].
 fn fd_moment_slope(scene: &Scene, step: f64) -> f64 {
     let g = scene.grasp();
     (g.moment(step).unwrap() - g.moment(-step).unwrap()) / (2.0 * step)

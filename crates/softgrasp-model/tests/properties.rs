@@ -120,7 +120,7 @@ fn moment_scale(grasp: &Grasp, theta: f64) -> f64 {
 /// ~1000 (measured worst: ~1e-15).
 const SUM_REL: f64 = 1e-12;
 
-/// θ a fraction `u` ∈ [0, 1] of the way across the valid range.
+/// θ a fraction `u` ∈ \[0, 1\] of the way across the valid range.
 fn across(grasp: &Grasp, u: f64) -> f64 {
     let r = grasp.valid_range();
     r.lo.theta + r.width() * u

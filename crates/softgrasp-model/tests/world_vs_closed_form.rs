@@ -128,7 +128,7 @@ fn num(x: f64) -> String {
     format!("{x:?}")
 }
 
-/// A regular hexagon of circumradius `big_r` [mm], vertices at
+/// A regular hexagon of circumradius `big_r` \[mm\], vertices at
 /// −30° + 60° k, so that its edge normals lie at 0°, 60°, …, 300°; apothem
 /// `big_r cos 30°`, half edge `big_r / 2`.
 fn hexagon(big_r: f64) -> Vec<[f64; 2]> {
