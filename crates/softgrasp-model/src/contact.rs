@@ -402,6 +402,7 @@ impl SoftContact {
 
     /// The state at θ, given sin θ and cos θ (shared by all contacts of a grasp).
     #[must_use]
+    #[inline]
     pub fn state_sc(&self, theta: f64, sin_t: f64, cos_t: f64) -> ContactState {
         let st = &self.setup;
         // L cos(β − θ) and L sin(β − θ), from L cos β = d0 and L sin β = l.
@@ -422,17 +423,23 @@ impl SoftContact {
                 regime: Regime::CentreInside,
             };
         }
-        // tan((β − θ)/2) = sin u / (1 + cos u), u = β − θ, cos u > h/L > 0 here.
-        let x = lever / (self.big_l + lcos);
-        // f(0) − f(θ) = ln |g0 (x − a)/(x + a)|, (36).
-        let df = (self.g0 * (x - self.a) / (x + self.a)).abs().ln();
+        // tan((β − θ)/2) = x = sin u / (1 + cos u) = lever / (L + L cos u),
+        // u = β − θ, with cos u > h/L > 0 here; and
+        // f(0) − f(θ) = ln |g0 (x − a)/(x + a)| of (36), one division.
+        let big_d = self.big_l + lcos;
+        let df = (self.g0 * (lever - self.a * big_d) / (lever + self.a * big_d))
+            .abs()
+            .ln();
         let increment = self.kappa * df; // Δδ_φ(θ), (37)
         let delta_phi = st.delta_phi0 + increment; // (30)
         let phi = st.phi0 + theta + increment; // (30), (35)
         let (f_r, f_phi, regime) = if delta_r <= 0.0 {
             (0.0, Some(0.0), Regime::Separated)
         } else {
-            match st.fingertip.shear_force(delta_r, phi, delta_phi) {
+            match st
+                .fingertip
+                .shear_force_with(self.shear_c, delta_r, phi, delta_phi)
+            {
                 Ok(f) => (
                     st.fingertip.radial_force(delta_r),
                     Some(f),
@@ -461,6 +468,35 @@ impl SoftContact {
             f_phi,
             regime,
         }
+    }
+
+    /// This contact's terms of M_r (26) and M_φ (27) at θ [N·mm], given sin θ
+    /// and cos θ: the arithmetic of [`Self::state_sc`] without the rest of
+    /// the state. `None` where F_φ is undefined (centre inside, base reached).
+    #[inline]
+    pub fn moment_terms(&self, theta: f64, sin_t: f64, cos_t: f64) -> Option<(f64, f64)> {
+        let st = &self.setup;
+        let lcos = self.d0 * cos_t + st.l * sin_t;
+        let lever = st.l * cos_t - self.d0 * sin_t;
+        let r_a = lcos - st.h;
+        if r_a <= 0.0 {
+            return None;
+        }
+        let delta_r = st.fingertip.radius - r_a;
+        if delta_r <= 0.0 {
+            return Some((0.0, 0.0));
+        }
+        let big_d = self.big_l + lcos;
+        let increment = self.kappa
+            * (self.g0 * (lever - self.a * big_d) / (lever + self.a * big_d))
+                .abs()
+                .ln();
+        let phi = st.phi0 + theta + increment;
+        let f_phi = st
+            .fingertip
+            .shear_force_with(self.shear_c, delta_r, phi, st.delta_phi0 + increment)
+            .ok()?;
+        Some((lever * st.fingertip.radial_force(delta_r), -st.h * f_phi))
     }
 
     /// The contact forces at θ = 0 (the preload), in the contact frame.

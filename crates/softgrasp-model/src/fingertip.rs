@@ -92,6 +92,7 @@ impl Fingertip {
     /// Radial force (13): F_r = k_r π δ_r² \[N\] for δ_r > 0, and 0 when the
     /// contact is lost (δ_r ≤ 0).
     #[must_use]
+    #[inline]
     pub fn radial_force(&self, delta_r: f64) -> f64 {
         if delta_r > 0.0 {
             self.k_r * PI * delta_r * delta_r
@@ -107,7 +108,22 @@ impl Fingertip {
     /// with φ and δ_φ in rad and δ_r in mm. A lost contact (δ_r ≤ 0) gives 0.
     /// Outside its domain (φ ∉ (0, π) or δ_r ≥ r) the law is singular and
     /// the reason is returned instead of a number.
+    #[inline]
     pub fn shear_force(&self, delta_r: f64, phi: f64, delta_phi: f64) -> Result<f64, ForceDomain> {
+        self.shear_force_with(self.shear_coefficient(), delta_r, phi, delta_phi)
+    }
+
+    /// [`Self::shear_force`] with its constant (2/3) k_φ π r³ \[N·mm\]
+    /// precomputed by the caller (`coefficient` must be
+    /// [`Self::shear_coefficient`]).
+    #[inline]
+    pub fn shear_force_with(
+        &self,
+        coefficient: f64,
+        delta_r: f64,
+        phi: f64,
+        delta_phi: f64,
+    ) -> Result<f64, ForceDomain> {
         if delta_r <= 0.0 {
             return Ok(0.0);
         }
@@ -118,7 +134,7 @@ impl Fingertip {
         if phi <= 0.0 || phi >= PI {
             return Err(ForceDomain::BaseReached);
         }
-        Ok(self.shear_coefficient() * delta_phi / (phi * (PI - phi) * r_a))
+        Ok(coefficient * delta_phi / (phi * (PI - phi) * r_a))
     }
 
     /// Both components of (13)–(14) at the state (δ_r \[mm\], φ \[rad\], δ_φ \[rad\]).

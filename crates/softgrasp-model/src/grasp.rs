@@ -117,9 +117,9 @@ impl Grasp {
             m: 0.0,
         };
         for k in &self.contacts {
-            let st = k.state_sc(theta, s, c);
-            m.m_r += st.moment_r();
-            m.m_phi -= k.setup().h * st.f_phi?;
+            let (r, phi) = k.moment_terms(theta, s, c)?;
+            m.m_r += r;
+            m.m_phi += phi;
         }
         m.m = m.m_r + m.m_phi;
         Some(m)
