@@ -145,6 +145,16 @@ pub enum Command {
         #[arg(long, value_enum)]
         format: Option<TableFormat>,
     },
+    /// Measure the speed figures: M(theta) per evaluation, the parallel sweep,
+    /// and soft against rigid grasps in Rapier for 1 to 1000 grasps.
+    Bench {
+        /// Print the figures as JSON.
+        #[arg(long)]
+        json: bool,
+        /// Fewer repetitions: done in under 20 s.
+        #[arg(long)]
+        quick: bool,
+    },
     /// Fit k_r and k_phi to measured forces (Appendix B).
     Fit {
         /// CSV with the header delta_r,phi_deg,delta_phi_deg,F_r,F_phi (mm, deg, deg, N, N).
@@ -381,6 +391,15 @@ pub fn execute(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
                 )
             }
         },
+        Command::Bench { json, quick } => {
+            let rep = crate::bench::run(*quick);
+            let text = if *json {
+                format!("{}\n", serde_json::to_string_pretty(&rep).unwrap_or_default())
+            } else {
+                crate::bench::text(&rep)
+            };
+            emit(out, &text)
+        }
         Command::Fit {
             data,
             radius,

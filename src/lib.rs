@@ -6,6 +6,7 @@
 //! The model itself is [`softgrasp_model`]; the Rapier plugin is
 //! [`rapier_softfinger`].
 
+pub mod bench;
 pub mod cli;
 pub mod demo;
 pub mod describe;

@@ -1,0 +1,258 @@
+//! `softgrasp bench`: the speed figures of the README, measured on this
+//! machine.
+//!
+//! - `moment_ns_per_eval`: one two-contact M(θ) of the closed form (the
+//!   paper's example 1), median over repetitions.
+//! - `sweep_parallel_speedup`: a parameter sweep of M(θ) over many scenes on
+//!   all threads against one thread (rayon pools of each size).
+//! - `grasps`: worlds of n grasps (two fixed discs of r = 10 mm and a 0.3 kg
+//!   box of 100 × 120 mm each, under gravity, sleeping off), stepped with the
+//!   soft-finger plugin and with Rapier's own rigid contact between the same
+//!   discs and boxes; same dt and solver settings. The two are timed in turns
+//!   and each figure is the median of several repetitions.
+
+use rapier_softfinger::rapier::prelude::*;
+use rapier_softfinger::{Fingertip, SoftFingerBuilder, SoftFingerPipeline};
+use rayon::prelude::*;
+use serde::Serialize;
+use softgrasp_model::{Grasp, Scene};
+use std::hint::black_box;
+use std::time::Instant;
+
+/// One world size.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct GraspFigures {
+    /// Number of grasps in the world.
+    pub n: usize,
+    /// Wall time per step with soft fingers, per grasp \[µs\].
+    pub soft_us_per_step: f64,
+    /// Wall time per step with Rapier's rigid contact, per grasp \[µs\].
+    pub rigid_us_per_step: f64,
+    /// soft / rigid, median of the per-repetition ratios.
+    pub ratio: f64,
+}
+
+/// The JSON of `softgrasp bench --json` (its field names are public).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BenchReport {
+    /// One two-contact M(θ) \[ns\].
+    pub moment_ns_per_eval: f64,
+    /// Parallel sweep on all threads over one thread.
+    pub sweep_parallel_speedup: f64,
+    /// Threads used for the parallel sweep.
+    pub threads: usize,
+    /// Soft and rigid step times.
+    pub grasps: Vec<GraspFigures>,
+    /// Time step of the worlds \[s\].
+    pub dt_s: f64,
+    /// CPU model and core count.
+    pub machine: String,
+}
+
+#[allow(clippy::unnecessary_cast)]
+fn real(x: f64) -> Real {
+    x as Real
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n == 0 {
+        return 0.0;
+    }
+    if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
+}
+
+/// The CPU model and the number of hardware threads.
+#[must_use]
+pub fn machine() -> String {
+    let model = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|t| t.lines().find(|l| l.starts_with("model name")).map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string()))
+        .unwrap_or_else(|| std::env::consts::ARCH.to_string());
+    let threads = std::thread::available_parallelism().map_or(1, usize::from);
+    format!("{model}, {threads} hardware threads")
+}
+
+/// Median nanoseconds of one `grasp.moment(θ)` over θ spanning the range.
+#[must_use]
+pub fn moment_ns(grasp: &Grasp, evals: usize, reps: usize) -> f64 {
+    let r = grasp.valid_range();
+    let thetas: Vec<f64> = (0..1024).map(|k| r.lo.theta * 0.99 + (r.hi.theta - r.lo.theta) * 0.99 * k as f64 / 1023.0).collect();
+    let mut times = Vec::with_capacity(reps);
+    for _ in 0..reps {
+        let t0 = Instant::now();
+        let mut acc = 0.0;
+        for k in 0..evals {
+            acc += grasp.moment(black_box(thetas[k & 1023])).unwrap_or(0.0);
+        }
+        black_box(acc);
+        times.push(t0.elapsed().as_secs_f64() * 1e9 / evals as f64);
+    }
+    median(times)
+}
+
+/// The grasps of a parameter sweep: example 1 with the contacts moved along
+/// the faces.
+fn sweep_grasps(count: usize) -> Vec<Grasp> {
+    let base = Scene::preset("ex1").expect("preset");
+    (0..count)
+        .map(|i| {
+            let mut setups = base.contacts.clone();
+            let l = -55.0 + 110.0 * i as f64 / count as f64;
+            setups[0].l = l;
+            setups[1].l = -l;
+            setups[0].face_extent = None;
+            setups[1].face_extent = None;
+            Grasp::new(&setups).expect("valid sweep grasp")
+        })
+        .collect()
+}
+
+fn sweep_work(grasps: &[Grasp], thetas: usize) -> f64 {
+    grasps
+        .par_iter()
+        .map(|g| {
+            let r = g.valid_range();
+            (0..thetas)
+                .map(|k| g.moment(r.lo.theta + r.width() * (k as f64 + 0.5) / thetas as f64).unwrap_or(0.0))
+                .sum::<f64>()
+        })
+        .sum()
+}
+
+/// Speed-up of the sweep on `threads` threads over one, and `threads`.
+#[must_use]
+pub fn sweep_speedup(quick: bool) -> (f64, usize) {
+    let threads = std::thread::available_parallelism().map_or(1, usize::from);
+    let grasps = sweep_grasps(if quick { 64 } else { 256 });
+    let thetas = if quick { 4000 } else { 20_000 };
+    let pool = |n| rayon::ThreadPoolBuilder::new().num_threads(n).build().expect("thread pool");
+    let (one, all) = (pool(1), pool(threads));
+    let mut ratios = Vec::new();
+    for _ in 0..5 {
+        let t0 = Instant::now();
+        black_box(one.install(|| sweep_work(&grasps, thetas)));
+        let t1 = t0.elapsed().as_secs_f64();
+        let t0 = Instant::now();
+        black_box(all.install(|| sweep_work(&grasps, thetas)));
+        let tn = t0.elapsed().as_secs_f64();
+        ratios.push(t1 / tn);
+    }
+    (median(ratios), threads)
+}
+
+/// A world of `n` grasps; with `soft`, the discs are soft fingers.
+pub struct GraspWorld {
+    /// The world.
+    pub world: PhysicsWorld,
+    /// The plugin (empty for the rigid world).
+    pub soft: SoftFingerPipeline,
+    /// Whether the plugin steps the world.
+    pub soft_on: bool,
+}
+
+impl GraspWorld {
+    /// Builds the world.
+    #[must_use]
+    pub fn new(n: usize, soft_on: bool, dt: f64) -> Self {
+        let mut world = PhysicsWorld::new();
+        world.integration_parameters.dt = real(dt);
+        let mut soft = SoftFingerPipeline::new();
+        let side = (n as f64).sqrt().ceil() as usize;
+        for i in 0..n {
+            let (cx, cy) = ((i % side) as Real * 0.5, (i / side) as Real * 0.5);
+            let body = world.bodies.insert(RigidBodyBuilder::dynamic().translation(Vector::new(cx, cy)).can_sleep(false));
+            let co = world.colliders.insert_with_parent(ColliderBuilder::cuboid(0.05, 0.06).mass(0.3), body, &mut world.bodies);
+            if soft_on {
+                soft.insert_object(co, &world.colliders).expect("cuboid");
+            }
+            for (dx, towards) in [(0.058, std::f64::consts::PI), (-0.058, 0.0)] {
+                let fb = world.bodies.insert(RigidBodyBuilder::fixed().translation(Vector::new(cx + dx, cy + 0.03)));
+                let fc = world.colliders.insert_with_parent(ColliderBuilder::ball(0.010), fb, &mut world.bodies);
+                if soft_on {
+                    let finger = SoftFingerBuilder::new(Fingertip::PAPER).pointing(towards).build();
+                    soft.insert_finger(fc, finger, &mut world.colliders).expect("ball");
+                }
+            }
+        }
+        Self { world, soft, soft_on }
+    }
+
+    /// One step.
+    pub fn step(&mut self) {
+        if self.soft_on {
+            self.soft.step_world(&mut self.world, &(), &());
+        } else {
+            self.world.step();
+        }
+    }
+}
+
+/// Soft and rigid step times for `n` grasps.
+#[must_use]
+pub fn grasp_figures(n: usize, dt: f64, quick: bool) -> GraspFigures {
+    let mut soft = GraspWorld::new(n, true, dt);
+    let mut rigid = GraspWorld::new(n, false, dt);
+    for _ in 0..20 {
+        soft.step();
+        rigid.step();
+    }
+    // Enough steps per repetition for ~10 ms (rigid ~0.6 µs per grasp).
+    let steps = (20_000 / n.max(1)).clamp(5, 2000);
+    let reps = if quick { 5 } else { 9 };
+    let (mut ts, mut tr, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..reps {
+        let t0 = Instant::now();
+        for _ in 0..steps {
+            soft.step();
+        }
+        let a = t0.elapsed().as_secs_f64() * 1e6 / (steps * n) as f64;
+        let t0 = Instant::now();
+        for _ in 0..steps {
+            rigid.step();
+        }
+        let b = t0.elapsed().as_secs_f64() * 1e6 / (steps * n) as f64;
+        ts.push(a);
+        tr.push(b);
+        ratios.push(a / b);
+    }
+    GraspFigures {
+        n,
+        soft_us_per_step: median(ts),
+        rigid_us_per_step: median(tr),
+        ratio: median(ratios),
+    }
+}
+
+/// Runs every measurement. `quick` keeps it under 20 s.
+#[must_use]
+pub fn run(quick: bool) -> BenchReport {
+    let dt = 1e-3;
+    let ex1 = Scene::preset("ex1").expect("preset");
+    let moment = moment_ns(ex1.grasp(), if quick { 2_000_000 } else { 10_000_000 }, if quick { 5 } else { 9 });
+    let (speedup, threads) = sweep_speedup(quick);
+    let sizes: &[usize] = &[1, 10, 100, 1000];
+    let grasps = sizes.iter().map(|&n| grasp_figures(n, dt, quick)).collect();
+    BenchReport {
+        moment_ns_per_eval: moment,
+        sweep_parallel_speedup: speedup,
+        threads,
+        grasps,
+        dt_s: dt,
+        machine: machine(),
+    }
+}
+
+/// The figures as a table.
+#[must_use]
+pub fn text(rep: &BenchReport) -> String {
+    let mut o = format!(
+        "machine: {}\nM(theta), two contacts: {:.1} ns per evaluation\nparallel sweep: {:.2}x on {} threads\n\ngrasps  soft [us/step/grasp]  rigid [us/step/grasp]  soft/rigid   (dt = {} s)\n",
+        rep.machine, rep.moment_ns_per_eval, rep.sweep_parallel_speedup, rep.threads, rep.dt_s
+    );
+    for g in &rep.grasps {
+        o.push_str(&format!("{:>6}  {:>20.3}  {:>21.3}  {:>10.3}\n", g.n, g.soft_us_per_step, g.rigid_us_per_step, g.ratio));
+    }
+    o
+}
