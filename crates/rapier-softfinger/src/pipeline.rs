@@ -89,6 +89,10 @@ struct ContactState {
     r_a: f64,
     /// The last report (its handles are the pair).
     report: ContactReport,
+    /// Set by [`SoftFingerPipeline::set_initial_shear`]: the next evaluation sets φ from the
+    /// preset shear, and the contact goes on (no new `Started`).
+    #[cfg_attr(feature = "serde-serialize", serde(default))]
+    reshear: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -395,6 +399,7 @@ impl SoftFingerPipeline {
                 s: 0.0,
                 r_a: 0.0,
                 report: *r,
+                reshear: false,
             })
         });
     }
@@ -428,7 +433,7 @@ impl SoftFingerPipeline {
             });
         }
         if let Ok(i) = self.contact_index(finger, object) {
-            self.contacts.remove(i);
+            self.contacts[i].reshear = true;
         }
         Ok(())
     }
@@ -740,6 +745,11 @@ impl PairContext<'_> {
         if !fco.collision_groups().test(oco.collision_groups()) {
             return Outcome::None;
         }
+        // Solver groups say whether Rapier computes contact forces for a pair; the soft
+        // contact is one.
+        if !fco.solver_groups().test(oco.solver_groups()) {
+            return Outcome::None;
+        }
         let (fb, ob) = (fco.parent(), oco.parent());
         let ty = |h: Option<RigidBodyHandle>| {
             h.and_then(|h| bodies.get(h))
@@ -770,7 +780,7 @@ impl PairContext<'_> {
         let finger_moving = fb.and_then(|h| bodies.get(h)).is_some_and(moving);
         let object_moving = ob.and_then(|h| bodies.get(h)).is_some_and(moving);
         if !finger_moving && !object_moving {
-            if let Some(old) = self.old {
+            if let Some(old) = self.old.filter(|o| !o.reshear) {
                 let mut kept = old.clone();
                 kept.report.flags.started = false;
                 return Outcome::Asleep(kept);
@@ -818,8 +828,10 @@ impl PairContext<'_> {
         let u = v64(opose.rotation * vr(touch.direction));
         let u = u * (1.0 / u.norm());
         let frame = f(fbpose.unwrap_or(fpose).rotation.angle()) + finger.local_rotation;
-        let psi_raw = u.angle() - frame;
-        let (mut phi, started) = match self.old {
+        // Wrapped, so that a new contact's φ = ψ + δ_φ lands in (0, π) whatever turn the
+        // frame angle is written with (a finger pointing down has frame ±π).
+        let psi_raw = wrap_pi(u.angle() - frame);
+        let (mut phi, started) = match self.old.filter(|o| !o.reshear) {
             Some(old) => {
                 let mut phi = old.phi;
                 if !deep {
@@ -839,7 +851,7 @@ impl PairContext<'_> {
                     .iter()
                     .find(|q| q.finger == fe.handle && q.object == oe.handle)
                     .map_or(finger.initial_shear, |q| q.delta_phi);
-                (psi_raw + init, true)
+                (psi_raw + init, self.old.is_none())
             }
         };
         let mut delta_phi = wrap_pi(phi - psi_raw);
@@ -947,6 +959,7 @@ impl PairContext<'_> {
                 s: touch.s,
                 r_a: touch.r_a,
                 report,
+                reshear: false,
             },
             loads,
         )
