@@ -60,7 +60,11 @@ fn median(mut v: Vec<f64>) -> f64 {
     if n == 0 {
         return 0.0;
     }
-    if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
 }
 
 /// The CPU model and the number of hardware threads.
@@ -68,7 +72,11 @@ fn median(mut v: Vec<f64>) -> f64 {
 pub fn machine() -> String {
     let model = std::fs::read_to_string("/proc/cpuinfo")
         .ok()
-        .and_then(|t| t.lines().find(|l| l.starts_with("model name")).map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string()))
+        .and_then(|t| {
+            t.lines()
+                .find(|l| l.starts_with("model name"))
+                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
+        })
         .unwrap_or_else(|| std::env::consts::ARCH.to_string());
     let threads = std::thread::available_parallelism().map_or(1, usize::from);
     format!("{model}, {threads} hardware threads")
@@ -78,7 +86,9 @@ pub fn machine() -> String {
 #[must_use]
 pub fn moment_ns(grasp: &Grasp, evals: usize, reps: usize) -> f64 {
     let r = grasp.valid_range();
-    let thetas: Vec<f64> = (0..1024).map(|k| r.lo.theta * 0.99 + (r.hi.theta - r.lo.theta) * 0.99 * k as f64 / 1023.0).collect();
+    let thetas: Vec<f64> = (0..1024)
+        .map(|k| r.lo.theta * 0.99 + (r.hi.theta - r.lo.theta) * 0.99 * k as f64 / 1023.0)
+        .collect();
     let mut times = Vec::with_capacity(reps);
     for _ in 0..reps {
         let t0 = Instant::now();
@@ -115,7 +125,10 @@ fn sweep_work(grasps: &[Grasp], thetas: usize) -> f64 {
         .map(|g| {
             let r = g.valid_range();
             (0..thetas)
-                .map(|k| g.moment(r.lo.theta + r.width() * (k as f64 + 0.5) / thetas as f64).unwrap_or(0.0))
+                .map(|k| {
+                    g.moment(r.lo.theta + r.width() * (k as f64 + 0.5) / thetas as f64)
+                        .unwrap_or(0.0)
+                })
                 .sum::<f64>()
         })
         .sum()
@@ -127,7 +140,12 @@ pub fn sweep_speedup(quick: bool) -> (f64, usize) {
     let threads = std::thread::available_parallelism().map_or(1, usize::from);
     let grasps = sweep_grasps(if quick { 64 } else { 256 });
     let thetas = if quick { 4000 } else { 20_000 };
-    let pool = |n| rayon::ThreadPoolBuilder::new().num_threads(n).build().expect("thread pool");
+    let pool = |n| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .expect("thread pool")
+    };
     let (one, all) = (pool(1), pool(threads));
     let mut ratios = Vec::new();
     for _ in 0..5 {
@@ -162,21 +180,42 @@ impl GraspWorld {
         let side = (n as f64).sqrt().ceil() as usize;
         for i in 0..n {
             let (cx, cy) = ((i % side) as Real * 0.5, (i / side) as Real * 0.5);
-            let body = world.bodies.insert(RigidBodyBuilder::dynamic().translation(Vector::new(cx, cy)).can_sleep(false));
-            let co = world.colliders.insert_with_parent(ColliderBuilder::cuboid(0.05, 0.06).mass(0.3), body, &mut world.bodies);
+            let body = world.bodies.insert(
+                RigidBodyBuilder::dynamic()
+                    .translation(Vector::new(cx, cy))
+                    .can_sleep(false),
+            );
+            let co = world.colliders.insert_with_parent(
+                ColliderBuilder::cuboid(0.05, 0.06).mass(0.3),
+                body,
+                &mut world.bodies,
+            );
             if soft_on {
                 soft.insert_object(co, &world.colliders).expect("cuboid");
             }
             for (dx, towards) in [(0.058, std::f64::consts::PI), (-0.058, 0.0)] {
-                let fb = world.bodies.insert(RigidBodyBuilder::fixed().translation(Vector::new(cx + dx, cy + 0.03)));
-                let fc = world.colliders.insert_with_parent(ColliderBuilder::ball(0.010), fb, &mut world.bodies);
+                let fb = world
+                    .bodies
+                    .insert(RigidBodyBuilder::fixed().translation(Vector::new(cx + dx, cy + 0.03)));
+                let fc = world.colliders.insert_with_parent(
+                    ColliderBuilder::ball(0.010),
+                    fb,
+                    &mut world.bodies,
+                );
                 if soft_on {
-                    let finger = SoftFingerBuilder::new(Fingertip::PAPER).pointing(towards).build();
-                    soft.insert_finger(fc, finger, &mut world.colliders).expect("ball");
+                    let finger = SoftFingerBuilder::new(Fingertip::PAPER)
+                        .pointing(towards)
+                        .build();
+                    soft.insert_finger(fc, finger, &mut world.colliders)
+                        .expect("ball");
                 }
             }
         }
-        Self { world, soft, soft_on }
+        Self {
+            world,
+            soft,
+            soft_on,
+        }
     }
 
     /// One step.
@@ -230,7 +269,11 @@ pub fn grasp_figures(n: usize, dt: f64, quick: bool) -> GraspFigures {
 pub fn run(quick: bool) -> BenchReport {
     let dt = 1e-3;
     let ex1 = Scene::preset("ex1").expect("preset");
-    let moment = moment_ns(ex1.grasp(), if quick { 2_000_000 } else { 10_000_000 }, if quick { 5 } else { 9 });
+    let moment = moment_ns(
+        ex1.grasp(),
+        if quick { 2_000_000 } else { 10_000_000 },
+        if quick { 5 } else { 9 },
+    );
     let (speedup, threads) = sweep_speedup(quick);
     let sizes: &[usize] = &[1, 10, 100, 1000];
     let grasps = sizes.iter().map(|&n| grasp_figures(n, dt, quick)).collect();
@@ -252,7 +295,10 @@ pub fn text(rep: &BenchReport) -> String {
         rep.machine, rep.moment_ns_per_eval, rep.sweep_parallel_speedup, rep.threads, rep.dt_s
     );
     for g in &rep.grasps {
-        o.push_str(&format!("{:>6}  {:>20.3}  {:>21.3}  {:>10.3}\n", g.n, g.soft_us_per_step, g.rigid_us_per_step, g.ratio));
+        o.push_str(&format!(
+            "{:>6}  {:>20.3}  {:>21.3}  {:>10.3}\n",
+            g.n, g.soft_us_per_step, g.rigid_us_per_step, g.ratio
+        ));
     }
     o
 }
