@@ -103,12 +103,12 @@ fn main() {
     let (mut y_min, mut y_max) = (Real::MAX, Real::MIN);
     let lift_start = 0.2;
     for step in 0..=4000 {
-        let t = step as f64 * 5e-4;
+        let t = step as Real * 5e-4;
         // Lift the fingers by 50 mm over 0.5 s, then hold.
         let lift = ((t - lift_start) / 0.5).clamp(0.0, 1.0) * 0.05;
         for (k, &f) in fingers.iter().enumerate() {
             let side = if k == 0 { 1.0 } else { -1.0 };
-            let target = Vector::new(side * 0.058, 0.06 + lift as Real);
+            let target = Vector::new(side * 0.058, 0.06 + lift);
             world.bodies[f].set_next_kinematic_translation(target);
         }
         soft.step_world(&mut world, &user_hooks, &());

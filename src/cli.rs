@@ -130,13 +130,13 @@ pub enum Command {
         )]
         theta_deg: Option<String>,
         /// Time step \[s\]. The contact is stiff (example 1 rings at 37 Hz); 1e-4 s keeps torque and period errors below 1e-4.
-        #[arg(long, value_name = "S", default_value_t = 1e-4)]
+        #[arg(long, value_name = "S", default_value_t = 1e-4, allow_negative_numbers = true)]
         dt: f64,
         /// release: initial angular velocity \[rad/s\].
         #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true)]
         omega0: Option<f64>,
         /// release: simulated time \[s\].
-        #[arg(long, value_name = "S")]
+        #[arg(long, value_name = "S", allow_negative_numbers = true)]
         duration: Option<f64>,
         /// release: also write the series t,theta_deg,omega,torque_sim,M_model to this CSV.
         #[arg(long, value_name = "FILE.csv")]
@@ -161,7 +161,7 @@ pub enum Command {
         #[arg(long, value_name = "FILE.csv")]
         data: PathBuf,
         /// Fingertip radius r \[mm\].
-        #[arg(long, value_name = "MM", default_value_t = 10.0)]
+        #[arg(long, value_name = "MM", default_value_t = 10.0, allow_negative_numbers = true)]
         radius: f64,
         /// text or json.
         #[arg(long, value_enum, default_value_t = ReportFormat::Text)]

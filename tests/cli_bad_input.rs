@@ -204,3 +204,55 @@ fn bad_fit_data_names_line_and_column() {
         &["--radius"],
     );
 }
+
+#[test]
+fn simulate_rejects_missing_and_misplaced_options() {
+    let sim = |extra: &[&str]| {
+        let mut a = vec!["simulate", "--preset", "ex1"];
+        a.extend_from_slice(extra);
+        softgrasp(&a)
+    };
+    assert_rejected(&sim(&["--mode", "sweep"]), &["--theta-deg", "missing"]);
+    assert_rejected(
+        &sim(&["--mode", "release", "--duration", "0.1"]),
+        &["--omega0", "missing"],
+    );
+    assert_rejected(
+        &sim(&["--mode", "release", "--omega0", "2"]),
+        &["--duration", "missing"],
+    );
+    assert_rejected(
+        &sim(&[
+            "--mode",
+            "release",
+            "--omega0",
+            "2",
+            "--duration",
+            "0.1",
+            "--format",
+            "csv",
+        ]),
+        &["--format"],
+    );
+    assert_rejected(
+        &sim(&["--mode", "release", "--omega0", "2", "--duration", "-1"]),
+        &["--duration"],
+    );
+    assert_rejected(
+        &sim(&["--mode", "release", "--omega0", "2", "--duration", "1e9"]),
+        &["--duration", "steps"],
+    );
+    assert_rejected(
+        &sim(&["--mode", "sweep", "--theta-deg", "0:1:1", "--dt", "0"]),
+        &["--dt"],
+    );
+    assert_rejected(
+        &sim(&["--mode", "sweep", "--theta-deg", "0:1:1", "--dt", "nan"]),
+        &["--dt"],
+    );
+    assert_rejected(
+        &sim(&["--mode", "sweep", "--theta-deg", "0:1:1", "--omega0", "2"]),
+        &["--omega0"],
+    );
+    assert_rejected(&sim(&["--mode", "spin"]), &["spin"]);
+}

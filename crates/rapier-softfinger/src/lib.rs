@@ -82,7 +82,8 @@
 //!   against `rapier_softfinger::rapier` for both.
 //! - `serde-serialize`: [`SoftFingerPipeline`] implements `Serialize` and
 //!   `Deserialize`; snapshot it together with Rapier's sets and a restored run
-//!   continues bit for bit.
+//!   continues bit for bit. (The state is `f64`; a JSON snapshot keeps it
+//!   exact only with `serde_json`'s `float_roundtrip` feature.)
 //! - `enhanced-determinism`, `parallel`: passed through to Rapier.
 
 #![warn(missing_docs)]
