@@ -130,7 +130,12 @@ pub enum Command {
         )]
         theta_deg: Option<String>,
         /// Time step \[s\]. The contact is stiff (example 1 rings at 37 Hz); 1e-4 s keeps torque and period errors below 1e-4.
-        #[arg(long, value_name = "S", default_value_t = 1e-4, allow_negative_numbers = true)]
+        #[arg(
+            long,
+            value_name = "S",
+            default_value_t = 1e-4,
+            allow_negative_numbers = true
+        )]
         dt: f64,
         /// release: initial angular velocity \[rad/s\].
         #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true)]
@@ -155,13 +160,25 @@ pub enum Command {
         #[arg(long)]
         quick: bool,
     },
+    /// Draw a figure of the paper as SVG: moments, forces or the scene.
+    Plot(crate::plot::PlotArgs),
+    /// Map which stability criteria hold for a symmetric two-finger grasp
+    /// over contact height l and half width h (SVG, optional CSV).
+    Atlas(crate::atlas::AtlasArgs),
+    /// Run a demonstration scene (`gripper`).
+    Demo(crate::gripper::DemoArgs),
     /// Fit k_r and k_phi to measured forces (Appendix B).
     Fit {
         /// CSV with the header delta_r,phi_deg,delta_phi_deg,F_r,F_phi (mm, deg, deg, N, N).
         #[arg(long, value_name = "FILE.csv")]
         data: PathBuf,
         /// Fingertip radius r \[mm\].
-        #[arg(long, value_name = "MM", default_value_t = 10.0, allow_negative_numbers = true)]
+        #[arg(
+            long,
+            value_name = "MM",
+            default_value_t = 10.0,
+            allow_negative_numbers = true
+        )]
         radius: f64,
         /// text or json.
         #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
@@ -394,12 +411,18 @@ pub fn execute(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Bench { json, quick } => {
             let rep = crate::bench::run(*quick);
             let text = if *json {
-                format!("{}\n", serde_json::to_string_pretty(&rep).unwrap_or_default())
+                format!(
+                    "{}\n",
+                    serde_json::to_string_pretty(&rep).unwrap_or_default()
+                )
             } else {
                 crate::bench::text(&rep)
             };
             emit(out, &text)
         }
+        Command::Plot(a) => crate::plot::run(a, out),
+        Command::Atlas(a) => crate::atlas::run(a, out),
+        Command::Demo(a) => crate::gripper::run(a, out),
         Command::Fit {
             data,
             radius,

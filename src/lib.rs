@@ -6,11 +6,14 @@
 //! The model itself is [`softgrasp_model`]; the Rapier plugin is
 //! [`rapier_softfinger`].
 
+pub mod atlas;
 pub mod bench;
 pub mod cli;
 pub mod demo;
 pub mod describe;
+pub mod gripper;
 pub mod output;
+pub mod plot;
 pub mod report;
 pub mod simulate;
 pub mod sweep;

@@ -742,7 +742,8 @@ pub fn run_paper(dir: &Path, out: &mut dyn Write) -> Result<(), CliError> {
         let _ = writeln!(text, "{}", describe::check_text(s));
         let _ = writeln!(text, "wrote {}\n", path.display());
     }
-    let report = report_markdown(&scenes)?;
+    let mut report = report_markdown(&scenes)?;
+    report.push_str(&crate::plot::write_paper_figures(&scenes, dir)?);
     let path = dir.join("report.md");
     write_file(&path, &report)?;
     let _ = writeln!(text, "wrote {}", path.display());

@@ -1,0 +1,836 @@
+//! `softgrasp demo gripper`: a parallel-jaw gripper in Rapier picks a box off
+//! the ground, grasping it below its centre of mass, and takes a torque
+//! impulse; once with the plugin's soft fingertips and once with Rapier's
+//! rigid discs.
+//!
+//! The scene (metres, kg, s; gravity 9.81 m/s² along −y):
+//!
+//! - the ground, a fixed slab whose top is y = 0;
+//! - the box of the paper's example 1 (100 mm × 120 mm, 0.3 kg, uniform),
+//!   dynamic and free (no locked axes), resting on the ground;
+//! - the palm, a kinematic body that rises by `lift_mm` once the jaws have
+//!   closed;
+//! - two jaws, dynamic bodies on prismatic joints along x of the palm, each
+//!   driven by a force-controlled motor: a velocity motor toward the box
+//!   whose force is capped at `grip_n`, so that once the jaw stops on the box
+//!   it presses with that force. Each jaw carries a fingertip disc of radius
+//!   10 mm at the contact height; its drawn finger bar is a sensor and
+//!   touches nothing.
+//!
+//! Soft: the disc is a [`rapier_softfinger`] fingertip (the paper's, r =
+//! 10 mm, k_r = 0.377, k_φ = 0.166 N/mm²), half disc pointing at the box,
+//! Coulomb limit μ and a little radial damping. Rigid: the disc is an
+//! ordinary Rapier ball collider with friction μ.
+
+use crate::cli::{CliError, write_file};
+use crate::plot::{
+    Curve, Drawing, LineChart, PlotError, Shape, drawing_svg, f, fingertip_shapes, line_chart_svg,
+    real, vec2_mm,
+};
+use plotters::style::{Color, RGBColor};
+use rapier_softfinger::prelude::*;
+use rapier_softfinger::rapier::prelude::*;
+use softgrasp_model::error::show;
+use softgrasp_model::{InputError, Vec2};
+use std::f64::consts::PI;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// Box half width \[m\] (100 mm wide).
+pub const BOX_HX: f64 = 0.05;
+/// Box half height \[m\] (120 mm tall).
+pub const BOX_HY: f64 = 0.06;
+/// Box mass \[kg\].
+pub const BOX_MASS: f64 = 0.3;
+/// Fingertip radius \[m\].
+pub const TIP_R: f64 = 0.010;
+/// Jaw mass \[kg\].
+pub const JAW_MASS: f64 = 0.05;
+/// Palm height above the ground at the start \[m\].
+pub const PALM_Y: f64 = 0.2;
+/// How far each jaw starts outside contact \[m\].
+pub const OPEN_GAP: f64 = 0.012;
+
+/// The settings of one run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GripperOptions {
+    /// Soft fingertips (the plugin) or Rapier's rigid discs.
+    pub soft: bool,
+    /// Step \[s\].
+    pub dt: f64,
+    /// Contact height relative to the box's COM \[mm\]; < 0 is below it.
+    pub l_mm: f64,
+    /// Motor force cap of each jaw \[N\].
+    pub grip_n: f64,
+    /// Friction coefficient of the fingertips (both kinds).
+    pub mu: f64,
+    /// Radial damping of the soft fingertips \[N·s/mm\].
+    pub radial_damping: f64,
+    /// Time the jaws have to close before the lift \[s\].
+    pub t_close: f64,
+    /// Lift height \[mm\].
+    pub lift_mm: f64,
+    /// Duration of the lift \[s\].
+    pub t_lift: f64,
+    /// Hold before the impulse \[s\].
+    pub t_hold: f64,
+    /// Torque impulse on the box \[N·m·s\] (counter-clockwise > 0).
+    pub impulse: f64,
+    /// Time observed after the impulse \[s\].
+    pub t_after: f64,
+}
+
+impl Default for GripperOptions {
+    fn default() -> Self {
+        Self {
+            soft: true,
+            dt: 2.5e-4,
+            l_mm: -30.0,
+            grip_n: 5.0,
+            mu: 1.0,
+            radial_damping: 0.005,
+            t_close: 0.3,
+            lift_mm: 50.0,
+            t_lift: 0.4,
+            t_hold: 0.3,
+            impulse: 1.5e-3,
+            t_after: 0.6,
+        }
+    }
+}
+
+impl GripperOptions {
+    /// When the impulse is applied \[s\].
+    #[must_use]
+    pub fn t_kick(&self) -> f64 {
+        self.t_close + self.t_lift + self.t_hold
+    }
+
+    /// The whole run \[s\].
+    #[must_use]
+    pub fn duration(&self) -> f64 {
+        self.t_kick() + self.t_after
+    }
+
+    /// Checks every setting; the error names the option.
+    pub fn validate(&self) -> Result<(), InputError> {
+        let pos = |flag: &str, x: f64, max: f64, unit: &str| -> Result<(), InputError> {
+            if x.is_finite() && x > 0.0 && x <= max {
+                Ok(())
+            } else {
+                Err(InputError::new(
+                    flag,
+                    show(x),
+                    format!("must be in (0, {}] {unit}", show(max)),
+                ))
+            }
+        };
+        pos("--dt", self.dt, 1e-3, "s")?;
+        pos("--grip", self.grip_n, 100.0, "N")?;
+        pos("--lift-mm", self.lift_mm, 500.0, "mm")?;
+        pos("--t-close", self.t_close, 10.0, "s")?;
+        pos("--t-lift", self.t_lift, 10.0, "s")?;
+        pos("--t-hold", self.t_hold, 10.0, "s")?;
+        pos("--t-after", self.t_after, 10.0, "s")?;
+        let max_l = BOX_HY * 1000.0 - TIP_R * 1000.0;
+        if !(self.l_mm.is_finite() && self.l_mm.abs() <= max_l) {
+            return Err(InputError::new(
+                "--l-mm",
+                show(self.l_mm),
+                format!(
+                    "must be in [-{}, {}] mm (the fingertip stays on the face)",
+                    show(max_l),
+                    show(max_l)
+                ),
+            ));
+        }
+        if !(self.mu.is_finite() && self.mu >= 0.0 && self.mu <= 10.0) {
+            return Err(InputError::new("--mu", show(self.mu), "must be in [0, 10]"));
+        }
+        if !(self.impulse.is_finite() && self.impulse.abs() <= 0.1) {
+            return Err(InputError::new(
+                "--impulse",
+                show(self.impulse),
+                "must be in [-0.1, 0.1] N*m*s",
+            ));
+        }
+        if !(self.radial_damping.is_finite() && self.radial_damping >= 0.0) {
+            return Err(InputError::new(
+                "radial_damping",
+                show(self.radial_damping),
+                "must be a finite number >= 0 N*s/mm",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The gripper world and its handles.
+pub struct Gripper {
+    /// The world.
+    pub world: PhysicsWorld,
+    /// The soft contacts (empty for rigid discs).
+    pub soft: SoftFingerPipeline,
+    /// The box.
+    pub object: RigidBodyHandle,
+    /// The box's collider.
+    pub object_collider: ColliderHandle,
+    /// The ground's collider.
+    pub ground: ColliderHandle,
+    /// The palm.
+    pub palm: RigidBodyHandle,
+    /// The jaws: body, fingertip collider, bar collider; right jaw first.
+    pub jaws: Vec<(RigidBodyHandle, ColliderHandle, ColliderHandle)>,
+    /// The settings.
+    pub options: GripperOptions,
+    /// Simulated time \[s\].
+    pub t: f64,
+    kicked: bool,
+}
+
+fn v(x: f64, y: f64) -> Vector {
+    Vector::new(real(x), real(y))
+}
+
+impl Gripper {
+    /// Builds the scene.
+    pub fn new(options: GripperOptions) -> Result<Self, InputError> {
+        options.validate()?;
+        let mut world = PhysicsWorld::new();
+        world.gravity = v(0.0, -9.81);
+        world.integration_parameters.dt = real(options.dt);
+        let gb = world
+            .bodies
+            .insert(RigidBodyBuilder::fixed().translation(v(0.0, -0.02)));
+        let ground = world.colliders.insert_with_parent(
+            ColliderBuilder::cuboid(real(0.4), real(0.02)).friction(real(0.5)),
+            gb,
+            &mut world.bodies,
+        );
+        let object = world
+            .bodies
+            .insert(RigidBodyBuilder::dynamic().translation(v(0.0, BOX_HY)));
+        let object_collider = world.colliders.insert_with_parent(
+            ColliderBuilder::cuboid(real(BOX_HX), real(BOX_HY))
+                .mass(real(BOX_MASS))
+                .friction(real(options.mu)),
+            object,
+            &mut world.bodies,
+        );
+        let palm = world
+            .bodies
+            .insert(RigidBodyBuilder::kinematic_position_based().translation(v(0.0, PALM_Y)));
+        let mut soft = SoftFingerPipeline::new();
+        if options.soft {
+            soft.insert_object(object_collider, &world.colliders)
+                .map_err(|e| InputError::new("gripper", "", e.to_string()))?;
+        }
+        let tip_y = BOX_HY + options.l_mm * 1e-3;
+        let mut jaws = Vec::new();
+        for side in [1.0f64, -1.0] {
+            let x = side * (BOX_HX + TIP_R + OPEN_GAP);
+            let body = world.bodies.insert(
+                RigidBodyBuilder::dynamic()
+                    .translation(v(x, tip_y))
+                    .additional_mass_properties(MassProperties::new(
+                        Vector::ZERO,
+                        real(JAW_MASS),
+                        real(JAW_MASS * 1e-4),
+                    ))
+                    .can_sleep(false),
+            );
+            let tip = world.colliders.insert_with_parent(
+                ColliderBuilder::ball(real(TIP_R))
+                    .density(0.0)
+                    .friction(real(options.mu)),
+                body,
+                &mut world.bodies,
+            );
+            let bar_h = 0.5 * (PALM_Y - tip_y);
+            let bar = world.colliders.insert_with_parent(
+                ColliderBuilder::cuboid(real(0.004), real(bar_h))
+                    .translation(v(side * (TIP_R + 0.004), bar_h))
+                    .density(0.0)
+                    .sensor(true),
+                body,
+                &mut world.bodies,
+            );
+            world.bodies[body].recompute_mass_properties_from_colliders(&world.colliders);
+            let joint = PrismaticJointBuilder::new(Vector::X)
+                .local_anchor1(v(x, tip_y - PALM_Y))
+                .local_anchor2(Vector::ZERO)
+                .limits([real(-0.06), real(0.06)])
+                .motor_model(MotorModel::ForceBased)
+                .motor_velocity(real(-side * 0.15), real(200.0))
+                .motor_max_force(real(options.grip_n))
+                .contacts_enabled(false);
+            world.impulse_joints.insert(palm, body, joint, true);
+            if options.soft {
+                let finger = SoftFingerBuilder::new(softgrasp_model::Fingertip::PAPER)
+                    .pointing(if side > 0.0 { PI } else { 0.0 })
+                    .friction(options.mu)
+                    .radial_damping(options.radial_damping)
+                    .build();
+                soft.insert_finger(tip, finger, &mut world.colliders)
+                    .map_err(|e| InputError::new("gripper", "", e.to_string()))?;
+            }
+            jaws.push((body, tip, bar));
+        }
+        Ok(Self {
+            world,
+            soft,
+            object,
+            object_collider,
+            ground,
+            palm,
+            jaws,
+            options,
+            t: 0.0,
+            kicked: false,
+        })
+    }
+
+    /// Palm height above its start \[m\] at time `t` \[s\]: a smooth
+    /// (cosine) rise of `lift_mm` over `t_lift` after `t_close`.
+    #[must_use]
+    pub fn lift_at(&self, t: f64) -> f64 {
+        let o = &self.options;
+        let u = ((t - o.t_close) / o.t_lift).clamp(0.0, 1.0);
+        o.lift_mm * 1e-3 * 0.5 * (1.0 - (PI * u).cos())
+    }
+
+    /// One step: moves the palm, applies the impulse when due, steps the
+    /// world (with the soft contacts for soft fingertips).
+    pub fn step(&mut self) {
+        let dt = self.options.dt;
+        let y = PALM_Y + self.lift_at(self.t + dt);
+        self.world.bodies[self.palm].set_next_kinematic_translation(v(0.0, y));
+        if !self.kicked && self.t + 0.5 * dt >= self.options.t_kick() {
+            self.world.bodies[self.object].apply_torque_impulse(real(self.options.impulse), true);
+            self.kicked = true;
+        }
+        if self.options.soft {
+            self.soft.step_world(&mut self.world, &(), &());
+        } else {
+            self.world.step();
+        }
+        self.t += dt;
+    }
+
+    /// The box's rotation θ \[rad\].
+    #[must_use]
+    pub fn theta(&self) -> f64 {
+        f(self.world.bodies[self.object].rotation().angle())
+    }
+
+    /// The box's COM height above the ground \[mm\].
+    #[must_use]
+    pub fn box_y_mm(&self) -> f64 {
+        f(self.world.bodies[self.object].translation().y) * 1000.0
+    }
+
+    /// The drawing of the scene now.
+    #[must_use]
+    pub fn drawing(&self, title: &str) -> Drawing {
+        let mm_per_n = 4.0;
+        let mut d = Drawing {
+            title: title.to_string(),
+            view: Some(((-110.0, 110.0), (-15.0, 275.0))),
+            ..Drawing::default()
+        };
+        let rect = |co: &Collider| -> Vec<(f64, f64)> {
+            let c = co.shape().as_cuboid().map(|c| c.half_extents);
+            let Some(he) = c else { return vec![] };
+            let p = co.position();
+            [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)]
+                .iter()
+                .map(|&(sx, sy)| {
+                    let w = p.transform_point(Vector::new(he.x * real(sx), he.y * real(sy)));
+                    let q = vec2_mm(w);
+                    (q.x, q.y)
+                })
+                .collect()
+        };
+        d.shapes.push(Shape::Polygon {
+            points: rect(&self.world.colliders[self.ground]),
+            fill: RGBColor(150, 130, 110).mix(0.6),
+            stroke: RGBColor(90, 70, 50),
+        });
+        d.shapes.push(Shape::Polygon {
+            points: rect(&self.world.colliders[self.object_collider]),
+            fill: RGBColor(200, 215, 235).mix(0.9),
+            stroke: RGBColor(40, 60, 100),
+        });
+        let palm = vec2_mm(self.world.bodies[self.palm].translation());
+        let jx: Vec<f64> = self
+            .jaws
+            .iter()
+            .map(|j| vec2_mm(self.world.bodies[j.0].translation()).x)
+            .collect();
+        let (x0, x1) = (jx[1] - 25.0, jx[0] + 25.0);
+        d.shapes.push(Shape::Polygon {
+            points: vec![
+                (x0, palm.y),
+                (x1, palm.y),
+                (x1, palm.y + 12.0),
+                (x0, palm.y + 12.0),
+            ],
+            fill: RGBColor(110, 110, 120).mix(0.9),
+            stroke: RGBColor(40, 40, 50),
+        });
+        for (k, &(body, tip, bar)) in self.jaws.iter().enumerate() {
+            d.shapes.push(Shape::Polygon {
+                points: rect(&self.world.colliders[bar]),
+                fill: RGBColor(110, 110, 120).mix(0.9),
+                stroke: RGBColor(40, 40, 50),
+            });
+            let centre = vec2_mm(self.world.colliders[tip].position().translation);
+            if self.options.soft {
+                let frame = f(self.world.bodies[body].rotation().angle())
+                    + if k == 0 { PI / 2.0 } else { -PI / 2.0 };
+                let contact = self
+                    .soft
+                    .report(tip, self.object_collider)
+                    .map(|r| (vec2_mm(r.point), r.f_r, r.f_phi));
+                d.shapes
+                    .extend(fingertip_shapes(centre, 10.0, frame, contact, mm_per_n));
+            } else {
+                let circle: Vec<(f64, f64)> = (0..48)
+                    .map(|i| {
+                        let p = centre + Vec2::from_angle(PI * i as f64 / 24.0) * 10.0;
+                        (p.x, p.y)
+                    })
+                    .collect();
+                d.shapes.push(Shape::Polygon {
+                    points: circle,
+                    fill: RGBColor(160, 160, 170).mix(0.9),
+                    stroke: RGBColor(40, 40, 50),
+                });
+                if let Some(pair) = self
+                    .world
+                    .narrow_phase
+                    .contact_pair(tip, self.object_collider)
+                {
+                    let imp = pair.total_impulse();
+                    let sign = if pair.collider1 == tip { 1.0 } else { -1.0 };
+                    let force = Vec2::new(f(imp.x), f(imp.y)) * (sign / self.options.dt);
+                    let n = force.norm();
+                    if n > 1e-6 {
+                        let u = force * (1.0 / n);
+                        let p = centre + u * 10.0;
+                        d.shapes.push(Shape::Arrow {
+                            from: (p.x, p.y),
+                            to: (p.x + force.x * mm_per_n, p.y + force.y * mm_per_n),
+                            color: crate::plot::RADIAL,
+                        });
+                    }
+                }
+            }
+        }
+        let com = vec2_mm(self.world.bodies[self.object].translation());
+        let w = BOX_MASS * 9.81;
+        d.shapes.push(Shape::Arrow {
+            from: (com.x, com.y),
+            to: (com.x, com.y - w * mm_per_n),
+            color: crate::plot::WEIGHT,
+        });
+        d.legend = if self.options.soft {
+            vec![
+                (crate::plot::RADIAL, "F_r [N] (1 N = 4 mm)".into()),
+                (crate::plot::SHEAR, "F_φ [N]".into()),
+                (crate::plot::WEIGHT, "m g = 2.94 N".into()),
+            ]
+        } else {
+            vec![
+                (crate::plot::RADIAL, "normal force [N] (1 N = 4 mm)".into()),
+                (crate::plot::WEIGHT, "m g = 2.94 N".into()),
+            ]
+        };
+        d
+    }
+}
+
+/// One sample of a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// Time \[s\].
+    pub t: f64,
+    /// Box rotation θ \[deg\].
+    pub theta_deg: f64,
+    /// Box COM height \[mm\].
+    pub y_mm: f64,
+    /// Palm rise \[mm\].
+    pub lift_mm: f64,
+}
+
+/// The outcome of one run.
+#[derive(Clone, Debug)]
+pub struct GripperRun {
+    /// The settings.
+    pub options: GripperOptions,
+    /// One sample every `every` steps.
+    pub series: Vec<Sample>,
+    /// θ just before the impulse \[deg\].
+    pub theta_before_deg: f64,
+    /// Box COM rise just before the impulse \[mm\] (the palm rose `lift_mm`).
+    pub rise_before_mm: f64,
+    /// Largest |θ| after the impulse \[deg\].
+    pub max_theta_after_deg: f64,
+    /// θ at the end \[deg\].
+    pub theta_end_deg: f64,
+    /// Mean θ over the last 0.2 s \[deg\].
+    pub theta_mean_end_deg: f64,
+    /// Half the peak-to-peak θ over the last 0.2 s \[deg\].
+    pub amplitude_end_deg: f64,
+    /// Mean period of the swing after the impulse, from crossings of the
+    /// final mean \[s\]; `None` without two crossings.
+    pub period_after_s: Option<f64>,
+    /// Box COM rise at the end \[mm\].
+    pub rise_end_mm: f64,
+    /// The box is still held at the end: it rose with the palm to within
+    /// 20 mm and |θ| < 30°.
+    pub held: bool,
+    /// SVG frames (time \[s\], document).
+    pub frames: Vec<(f64, String)>,
+    /// Wall-clock time of the run \[s\].
+    pub wall_s: f64,
+    /// Steps taken.
+    pub steps: usize,
+}
+
+/// Runs the gripper; draws SVG frames at `frame_times` \[s\].
+pub fn run_gripper(options: GripperOptions, frame_times: &[f64]) -> Result<GripperRun, PlotError> {
+    let started = std::time::Instant::now();
+    let mut g = Gripper::new(options)?;
+    let o = g.options;
+    let y0 = g.box_y_mm();
+    let steps = (o.duration() / o.dt).round() as usize;
+    let every = ((1e-3 / o.dt).round() as usize).max(1);
+    let mut series = Vec::with_capacity(steps / every + 2);
+    let (mut theta_before, mut rise_before, mut max_after) = (0.0, 0.0, 0.0f64);
+    let mut frames = Vec::new();
+    let mut next_frame = 0;
+    let kind = if o.soft {
+        "soft fingertips"
+    } else {
+        "rigid discs"
+    };
+    for k in 0..=steps {
+        let t = g.t;
+        let th = g.theta().to_degrees();
+        let y = g.box_y_mm();
+        if k % every == 0 {
+            series.push(Sample {
+                t,
+                theta_deg: th,
+                y_mm: y,
+                lift_mm: g.lift_at(t) * 1000.0,
+            });
+        }
+        if t < o.t_kick() {
+            theta_before = th;
+            rise_before = y - y0;
+        } else {
+            max_after = max_after.max(th.abs());
+        }
+        while next_frame < frame_times.len() && t + 0.5 * o.dt >= frame_times[next_frame] {
+            let title = format!(
+                "gripper, {kind}, contacts {} mm {} the COM: t = {:.3} s, θ = {:.2}°",
+                show(o.l_mm.abs()),
+                if o.l_mm < 0.0 { "below" } else { "above" },
+                t,
+                th
+            );
+            frames.push((t, drawing_svg(&g.drawing(&title), 900)?));
+            next_frame += 1;
+        }
+        if k < steps {
+            g.step();
+        }
+    }
+    let theta_end = g.theta().to_degrees();
+    let rise_end = g.box_y_mm() - y0;
+    let tail: Vec<f64> = series
+        .iter()
+        .filter(|s| s.t >= o.duration() - 0.2)
+        .map(|s| s.theta_deg)
+        .collect();
+    let mean = tail.iter().sum::<f64>() / tail.len().max(1) as f64;
+    let (lo, hi) = tail
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+    let after: Vec<&Sample> = series.iter().filter(|s| s.t > o.t_kick()).collect();
+    let ups: Vec<f64> = after
+        .windows(2)
+        .filter(|w| w[0].theta_deg < mean && w[1].theta_deg >= mean)
+        .map(|w| w[1].t)
+        .collect();
+    let period_after_s =
+        (ups.len() >= 2).then(|| (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64);
+    Ok(GripperRun {
+        theta_mean_end_deg: mean,
+        amplitude_end_deg: if tail.is_empty() {
+            0.0
+        } else {
+            0.5 * (hi - lo)
+        },
+        period_after_s,
+        options: o,
+        series,
+        theta_before_deg: theta_before,
+        rise_before_mm: rise_before,
+        max_theta_after_deg: max_after,
+        theta_end_deg: theta_end,
+        rise_end_mm: rise_end,
+        held: (rise_end - o.lift_mm).abs() < 20.0 && theta_end.abs() < 30.0,
+        frames,
+        wall_s: started.elapsed().as_secs_f64(),
+        steps,
+    })
+}
+
+/// θ(t) of the runs on one chart (and the palm rise, for orientation).
+pub fn theta_chart_svg(runs: &[&GripperRun]) -> Result<String, PlotError> {
+    let colors = [RGBColor(20, 150, 40), RGBColor(215, 30, 30)];
+    let mut curves: Vec<Curve> = runs
+        .iter()
+        .zip(colors)
+        .map(|(r, color)| Curve {
+            label: format!(
+                "θ, {} [deg]",
+                if r.options.soft {
+                    "soft fingertips"
+                } else {
+                    "rigid discs"
+                }
+            ),
+            color,
+            width: 2,
+            points: r.series.iter().map(|s| (s.t, s.theta_deg)).collect(),
+        })
+        .collect();
+    if let Some(r) = runs.first() {
+        let kick = r.options.t_kick();
+        let (lo, hi) = runs
+            .iter()
+            .flat_map(|r| r.series.iter().map(|s| s.theta_deg))
+            .fold((0.0f64, 0.0f64), |(a, b), x| (a.min(x), b.max(x)));
+        curves.push(Curve {
+            label: format!("torque impulse at t = {} s", show(kick)),
+            color: RGBColor(120, 120, 120),
+            width: 1,
+            points: vec![(kick, lo), (kick, hi)],
+        });
+    }
+    let l = runs.first().map_or(0.0, |r| r.options.l_mm);
+    line_chart_svg(
+        &LineChart {
+            title: format!(
+                "gripper: box rotation, contacts {} mm {} the COM",
+                show(l.abs()),
+                if l < 0.0 { "below" } else { "above" }
+            ),
+            x_desc: "t [s]".into(),
+            y_desc: "θ [deg]".into(),
+            curves,
+            markers: vec![],
+            zero_line: true,
+        },
+        crate::plot::HEIGHT,
+    )
+}
+
+/// The θ(t) table of the runs at the times `at` \[s\] (the nearest samples).
+#[must_use]
+pub fn theta_table(runs: &[&GripperRun], at: &[f64]) -> String {
+    let mut o = String::from("t [s]");
+    for r in runs {
+        let _ = write!(
+            o,
+            "  {:>14}",
+            if r.options.soft {
+                "soft θ [deg]"
+            } else {
+                "rigid θ [deg]"
+            }
+        );
+    }
+    o.push('\n');
+    for &t in at {
+        let _ = write!(o, "{t:>6.3}");
+        for r in runs {
+            let s = r
+                .series
+                .iter()
+                .min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()));
+            let th = s.map_or(f64::NAN, |s| s.theta_deg);
+            let _ = write!(o, "  {:>14}", crate::output::sig(th, 4));
+        }
+        o.push('\n');
+    }
+    o
+}
+
+/// The series as CSV: `t,theta_soft_deg,y_soft_mm,theta_rigid_deg,y_rigid_mm,lift_mm`.
+#[must_use]
+pub fn series_csv(soft: &GripperRun, rigid: &GripperRun) -> String {
+    use crate::output::cell;
+    let mut o = String::from("t,theta_soft_deg,y_soft_mm,theta_rigid_deg,y_rigid_mm,lift_mm\n");
+    for (a, b) in soft.series.iter().zip(&rigid.series) {
+        let _ = writeln!(
+            o,
+            "{},{},{},{},{},{}",
+            cell(Some(a.t)),
+            cell(Some(a.theta_deg)),
+            cell(Some(a.y_mm)),
+            cell(Some(b.theta_deg)),
+            cell(Some(b.y_mm)),
+            cell(Some(a.lift_mm))
+        );
+    }
+    o
+}
+
+/// A summary of one run in words and numbers.
+#[must_use]
+pub fn summary(r: &GripperRun) -> String {
+    format!(
+        "{}: before the impulse theta = {} deg, box raised {} mm (palm {} mm); after it max |theta| = {} deg; over the last 0.2 s theta = {} +/- {} deg{}; raised {} mm at the end: {} ({} steps, {:.2} s wall)",
+        if r.options.soft {
+            "soft fingertips"
+        } else {
+            "rigid discs    "
+        },
+        crate::output::sig(r.theta_before_deg, 3),
+        crate::output::sig(r.rise_before_mm, 4),
+        show(r.options.lift_mm),
+        crate::output::sig(r.max_theta_after_deg, 3),
+        crate::output::sig(r.theta_mean_end_deg, 3),
+        crate::output::sig(r.amplitude_end_deg, 3),
+        r.period_after_s.map_or(String::new(), |p| format!(
+            ", swinging with period {} ms",
+            crate::output::sig(p * 1e3, 3)
+        )),
+        crate::output::sig(r.rise_end_mm, 4),
+        if r.held { "held" } else { "NOT held" },
+        r.steps,
+        r.wall_s
+    )
+}
+
+/// Which demonstration.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum DemoName {
+    /// The parallel-jaw gripper, soft fingertips against rigid discs.
+    Gripper,
+}
+
+/// Arguments of `softgrasp demo`.
+#[derive(Debug, clap::Args)]
+pub struct DemoArgs {
+    /// The demonstration to run.
+    #[arg(value_enum)]
+    pub name: DemoName,
+    /// Directory for theta.svg, theta.csv and the frames (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "out/gripper")]
+    pub out: PathBuf,
+    /// Contact height relative to the box's COM \[mm\]; negative is below.
+    #[arg(long = "l-mm", value_name = "MM", default_value_t = -30.0, allow_hyphen_values = true)]
+    pub l_mm: f64,
+    /// Grip force of each jaw's motor \[N\].
+    #[arg(long, value_name = "N", default_value_t = 5.0)]
+    pub grip: f64,
+    /// Friction coefficient of the fingertips.
+    #[arg(long, default_value_t = 1.0)]
+    pub mu: f64,
+    /// Torque impulse on the box after the lift \[N*m*s\].
+    #[arg(
+        long,
+        value_name = "NMS",
+        default_value_t = 1.5e-3,
+        allow_hyphen_values = true
+    )]
+    pub impulse: f64,
+    /// Time step \[s\] (the soft contact rings at ~40 Hz).
+    #[arg(long, value_name = "S", default_value_t = 2.5e-4)]
+    pub dt: f64,
+    /// Time observed after the impulse \[s\].
+    #[arg(long, value_name = "S", default_value_t = 0.6)]
+    pub t_after: f64,
+}
+
+/// `softgrasp demo gripper`.
+pub fn run(a: &DemoArgs, out: &mut dyn std::io::Write) -> Result<(), CliError> {
+    let DemoName::Gripper = a.name;
+    let base = GripperOptions {
+        l_mm: a.l_mm,
+        grip_n: a.grip,
+        mu: a.mu,
+        impulse: a.impulse,
+        dt: a.dt,
+        t_after: a.t_after,
+        ..GripperOptions::default()
+    };
+    base.validate()?;
+    let kick = base.t_kick();
+    let frames = [0.0, base.t_close, kick - 0.01, kick + 0.05, base.duration()];
+    let io = |e: PlotError| crate::plot::cli_error(e, &a.out);
+    let soft = run_gripper(GripperOptions { soft: true, ..base }, &frames).map_err(io)?;
+    let rigid = run_gripper(
+        GripperOptions {
+            soft: false,
+            ..base
+        },
+        &frames,
+    )
+    .map_err(io)?;
+    let mut text = String::new();
+    let _ = writeln!(
+        text,
+        "parallel-jaw gripper, box 100 x 120 mm, 0.3 kg; contacts {} mm {} its COM; grip {} N per jaw, mu = {}, dt = {} s; torque impulse {} N*m*s at t = {} s",
+        show(a.l_mm.abs()),
+        if a.l_mm < 0.0 { "below" } else { "above" },
+        show(a.grip),
+        show(a.mu),
+        show(a.dt),
+        show(a.impulse),
+        show(kick)
+    );
+    let _ = writeln!(text, "{}", summary(&soft));
+    let _ = writeln!(text, "{}", summary(&rigid));
+    let mut at: Vec<f64> = vec![
+        0.0,
+        0.5 * base.t_close,
+        base.t_close,
+        base.t_close + 0.5 * base.t_lift,
+        kick - 0.001,
+    ];
+    at.extend((1..=10).map(|k| kick + 0.004 * f64::from(k)));
+    at.extend([kick + 0.1, kick + 0.2, base.duration()]);
+    let _ = writeln!(text, "\n{}", theta_table(&[&soft, &rigid], &at));
+    write_file(
+        &a.out.join("theta.svg"),
+        &theta_chart_svg(&[&soft, &rigid]).map_err(io)?,
+    )?;
+    write_file(&a.out.join("theta.csv"), &series_csv(&soft, &rigid))?;
+    for (run, kind) in [(&soft, "soft"), (&rigid, "rigid")] {
+        for (i, (_, svg)) in run.frames.iter().enumerate() {
+            write_file(&a.out.join(format!("frame_{kind}_{i}.svg")), svg)?;
+        }
+    }
+    let _ = writeln!(
+        text,
+        "wrote {}/theta.svg, theta.csv and frame_soft_*.svg, frame_rigid_*.svg at t = {} s",
+        a.out.display(),
+        frames
+            .iter()
+            .map(|t| format!("{t:.2}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    out.write_all(text.as_bytes())
+        .map_err(|source| CliError::Io {
+            path: "stdout".into(),
+            source,
+        })
+}
