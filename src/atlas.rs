@@ -350,19 +350,19 @@ type Pick = dyn Fn(&Verdicts) -> Option<bool>;
 fn criteria(mu: f64) -> Vec<(String, Box<Pick>)> {
     vec![
         (
-            format!("hard finger, (9) with (1), i.e. (12), μ = {}", show(mu)),
+            format!("hard finger, (12) with μ = {}", show(mu)),
             Box::new(|v: &Verdicts| Some(v.hard)),
         ),
         (
-            "soft finger, Theorem 2 (51)".into(),
+            "soft, Theorem 2 (51)".into(),
             Box::new(|v: &Verdicts| Some(v.theorem2)),
         ),
         (
-            "soft finger, moment stability (5)".into(),
+            "soft, moment stability (5)".into(),
             Box::new(|v: &Verdicts| Some(v.moment_stable)),
         ),
         (
-            "soft finger, Rapier plugin, kicked".into(),
+            "soft, Rapier plugin, kicked".into(),
             Box::new(|v: &Verdicts| v.dynamic.map(|d| d.held)),
         ),
     ]
