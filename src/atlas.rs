@@ -558,6 +558,14 @@ pub fn run(a: &AtlasArgs, out: &mut dyn std::io::Write) -> Result<(), CliError> 
         .into());
     }
     let base = AtlasBase::from_scene(&scene, a.mu);
+    if base.delta_r0 <= 0.0 {
+        return Err(InputError::new(
+            "contacts[0].delta_r0",
+            show(base.delta_r0),
+            "must be > 0 mm for the atlas: without a radial preload there is no grasp",
+        )
+        .into());
+    }
     let hs = ThetaRange::parse("--h-mm", &a.h_mm)?.values();
     if let Some(h) = hs.iter().find(|h| **h <= 0.0) {
         return Err(InputError::new(

@@ -342,6 +342,10 @@ fn bad_figure_arguments_exit_2_with_one_line_naming_the_field() {
             "--h-mm",
         ),
         (vec!["atlas", "--l-mm=-70:0:10", "--out", "x.svg"], "--l-mm"),
+        (
+            vec!["atlas", "--scene", "does-not-exist.json", "--out", "x.svg"],
+            "--scene",
+        ),
         (vec!["demo", "gripper", "--l-mm=-80"], "--l-mm"),
         (vec!["demo", "gripper", "--dt", "0.01"], "--dt"),
         (vec!["demo", "gripper", "--grip", "nan"], "--grip"),
