@@ -72,7 +72,7 @@ fn main() {
 
     // Two soft fingers: kinematic discs of the paper's fingertip, 2 mm into the box's sides.
     let mut soft = SoftFingerPipeline::new();
-    soft.insert_object(box_co, &world.colliders).unwrap();
+    soft.insert_object(box_co, &mut world.colliders).unwrap();
     let mut fingers = Vec::new();
     for (side, towards) in [(1.0, std::f64::consts::PI), (-1.0, 0.0)] {
         let body = world.bodies.insert(

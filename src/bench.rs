@@ -11,6 +11,7 @@
 //!   discs and boxes; same dt and solver settings. The two are timed in turns
 //!   and each figure is the median of several repetitions.
 
+use rapier_softfinger::pipeline::PairFilter;
 use rapier_softfinger::rapier::prelude::*;
 use rapier_softfinger::{Fingertip, SoftFingerBuilder, SoftFingerPipeline};
 use rayon::prelude::*;
@@ -170,13 +171,42 @@ pub struct GraspWorld {
     pub soft_on: bool,
 }
 
+/// Which world [`GraspWorld::with_filter`] builds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WorldKind {
+    /// Rapier's rigid contact between the discs and the boxes.
+    Rigid,
+    /// Soft fingers, rigid contact turned off by the plugin's hook.
+    SoftHooks,
+    /// Soft fingers, rigid contact turned off by collision groups.
+    SoftGroups,
+}
+
 impl GraspWorld {
     /// Builds the world.
     #[must_use]
     pub fn new(n: usize, soft_on: bool, dt: f64) -> Self {
+        Self::with_filter(
+            n,
+            if soft_on {
+                WorldKind::SoftGroups
+            } else {
+                WorldKind::Rigid
+            },
+            dt,
+        )
+    }
+
+    /// Builds the world of the given kind.
+    #[must_use]
+    pub fn with_filter(n: usize, kind: WorldKind, dt: f64) -> Self {
+        let soft_on = kind != WorldKind::Rigid;
         let mut world = PhysicsWorld::new();
         world.integration_parameters.dt = real(dt);
         let mut soft = SoftFingerPipeline::new();
+        if kind == WorldKind::SoftGroups {
+            soft = soft.with_pair_filter(PairFilter::CollisionGroups(Group::GROUP_32));
+        }
         let side = (n as f64).sqrt().ceil() as usize;
         for i in 0..n {
             let (cx, cy) = ((i % side) as Real * 0.5, (i / side) as Real * 0.5);
@@ -191,7 +221,8 @@ impl GraspWorld {
                 &mut world.bodies,
             );
             if soft_on {
-                soft.insert_object(co, &world.colliders).expect("cuboid");
+                soft.insert_object(co, &mut world.colliders)
+                    .expect("cuboid");
             }
             for (dx, towards) in [(0.058, std::f64::consts::PI), (-0.058, 0.0)] {
                 let fb = world

@@ -222,7 +222,7 @@ impl Gripper {
             .insert(RigidBodyBuilder::kinematic_position_based().translation(v(0.0, PALM_Y)));
         let mut soft = SoftFingerPipeline::new();
         if options.soft {
-            soft.insert_object(object_collider, &world.colliders)
+            soft.insert_object(object_collider, &mut world.colliders)
                 .map_err(|e| InputError::new("gripper", "", e.to_string()))?;
         }
         let tip_y = BOX_HY + options.l_mm * 1e-3;

@@ -20,6 +20,13 @@ pub struct Outline {
     /// s at vertex k \[mm\].
     starts: Vec<f64>,
     perimeter: f64,
+    /// Half extents when the outline is a cuboid's (vertices (hx, −hy),
+    /// (hx, hy), (−hx, hy), (−hx, −hy)): a faster exact contact query.
+    #[cfg_attr(feature = "serde-serialize", serde(default))]
+    cuboid: Option<(f64, f64)>,
+    /// Largest distance of a vertex from the origin \[mm\].
+    #[cfg_attr(feature = "serde-serialize", serde(default))]
+    bound: f64,
 }
 
 /// Where a finger centre meets the outline.
@@ -62,12 +69,26 @@ impl Outline {
             starts.push(s);
             s += len;
         }
+        let v = &vertices;
+        let cuboid = (n == 4
+            && v[0].x > 0.0
+            && v[0].y < 0.0
+            && v[1] == Vec2::new(v[0].x, -v[0].y)
+            && v[2] == Vec2::new(-v[0].x, -v[0].y)
+            && v[3] == Vec2::new(-v[0].x, v[0].y))
+        .then(|| (v[0].x, -v[0].y));
+        let bound = vertices
+            .iter()
+            .map(|p| p.dot(*p).sqrt())
+            .fold(0.0, f64::max);
         Some(Self {
             vertices,
             tangents,
             lengths,
             starts,
             perimeter: s,
+            cuboid,
+            bound,
         })
     }
 
@@ -75,6 +96,19 @@ impl Outline {
     #[must_use]
     pub fn vertices(&self) -> &[Vec2] {
         &self.vertices
+    }
+
+    /// Largest distance of a vertex from the origin \[mm\].
+    #[must_use]
+    pub fn bounding_radius(&self) -> f64 {
+        if self.bound > 0.0 {
+            self.bound
+        } else {
+            self.vertices
+                .iter()
+                .map(|p| p.dot(*p).sqrt())
+                .fold(0.0, f64::max)
+        }
     }
 
     /// Total perimeter \[mm\].
@@ -101,6 +135,14 @@ impl Outline {
     /// point when `c` is outside, the foot on the nearest edge when inside.
     #[must_use]
     pub fn touch(&self, c: Vec2) -> Touch {
+        match self.cuboid {
+            Some((hx, hy)) => self.touch_cuboid(c, hx, hy),
+            None => self.touch_polygon(c),
+        }
+    }
+
+    /// [`Self::touch`] for any convex outline.
+    fn touch_polygon(&self, c: Vec2) -> Touch {
         let n = self.vertices.len();
         // Largest signed edge distance: > 0 outside; the nearest edge when inside.
         let mut best_edge = 0;
@@ -166,6 +208,71 @@ impl Outline {
             s,
         }
     }
+
+    /// [`Self::touch`] for a cuboid of half extents (hx, hy) \[mm\].
+    fn touch_cuboid(&self, c: Vec2, hx: f64, hy: f64) -> Touch {
+        let (dx, dy) = (c.x.abs() - hx, c.y.abs() - hy);
+        // Edge k and the foot of c on it; s grows along t = k × n.
+        let edge = |k: usize| -> (Feature, Vec2, Vec2, f64) {
+            match k {
+                0 => (
+                    Feature::Edge(0),
+                    Vec2::new(hx, c.y.clamp(-hy, hy)),
+                    Vec2::new(-1.0, 0.0),
+                    self.starts[0] + c.y.clamp(-hy, hy) + hy,
+                ),
+                1 => (
+                    Feature::Edge(1),
+                    Vec2::new(c.x.clamp(-hx, hx), hy),
+                    Vec2::new(0.0, -1.0),
+                    self.starts[1] + hx - c.x.clamp(-hx, hx),
+                ),
+                2 => (
+                    Feature::Edge(2),
+                    Vec2::new(-hx, c.y.clamp(-hy, hy)),
+                    Vec2::new(1.0, 0.0),
+                    self.starts[2] + hy - c.y.clamp(-hy, hy),
+                ),
+                _ => (
+                    Feature::Edge(3),
+                    Vec2::new(c.x.clamp(-hx, hx), -hy),
+                    Vec2::new(0.0, 1.0),
+                    self.starts[3] + c.x.clamp(-hx, hx) + hx,
+                ),
+            }
+        };
+        let x_face = if c.x >= 0.0 { 0 } else { 2 };
+        let y_face = if c.y >= 0.0 { 1 } else { 3 };
+        let (k, r_a) = if dx > 0.0 && dy > 0.0 {
+            let k = match (c.x >= 0.0, c.y >= 0.0) {
+                (true, false) => 0,
+                (true, true) => 1,
+                (false, true) => 2,
+                (false, false) => 3,
+            };
+            let point = self.vertices[k];
+            let dist = (dx * dx + dy * dy).sqrt();
+            return Touch {
+                feature: Feature::Vertex(k),
+                point,
+                direction: (point - c) * (1.0 / dist),
+                r_a: dist,
+                s: self.starts[k],
+            };
+        } else if dx > 0.0 || (dy <= 0.0 && dx >= dy) {
+            (x_face, dx)
+        } else {
+            (y_face, dy)
+        };
+        let (feature, point, direction, s) = edge(k);
+        Touch {
+            feature,
+            point,
+            direction,
+            r_a,
+            s,
+        }
+    }
 }
 
 #[cfg(test)]
@@ -200,6 +307,37 @@ mod tests {
         let t = square().touch(Vec2::new(0.8, 0.0));
         assert_eq!(t.feature, Feature::Edge(0));
         assert!((t.r_a + 0.2).abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_cuboid_query_equals_the_polygon_query() {
+        let o = Outline::new(vec![
+            Vec2::new(2.0, -1.0),
+            Vec2::new(2.0, 1.0),
+            Vec2::new(-2.0, 1.0),
+            Vec2::new(-2.0, -1.0),
+        ])
+        .unwrap();
+        assert!(o.cuboid.is_some());
+        let mut seed = 12345u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 8.0 - 4.0
+        };
+        for _ in 0..10_000 {
+            let c = Vec2::new(next(), next());
+            let (a, b) = (o.touch_cuboid(c, 2.0, 1.0), o.touch_polygon(c));
+            assert_eq!(a.feature, b.feature, "{c:?}");
+            for (x, y) in [(a.point, b.point), (a.direction, b.direction)] {
+                assert!((x - y).norm() < 1e-12, "{c:?}: {a:?} {b:?}");
+            }
+            assert!(
+                (a.r_a - b.r_a).abs() < 1e-12 && (a.s - b.s).abs() < 1e-12,
+                "{c:?}: {a:?} {b:?}"
+            );
+        }
     }
 
     #[test]

@@ -21,7 +21,7 @@
 //! let object = world.bodies.insert(RigidBodyBuilder::dynamic());
 //! let box_co = world.colliders.insert_with_parent(ColliderBuilder::cuboid(0.05, 0.06), object, &mut world.bodies);
 //! let mut soft = SoftFingerPipeline::new(); // world lengths in metres
-//! soft.insert_object(box_co, &world.colliders).unwrap();
+//! soft.insert_object(box_co, &mut world.colliders).unwrap();
 //! for (x, towards) in [(-0.058, 0.0), (0.058, std::f64::consts::PI)] {
 //!     let body = world.bodies.insert(RigidBodyBuilder::fixed().translation(Vector::new(x, 0.0)));
 //!     let disc = world.colliders.insert_with_parent(ColliderBuilder::ball(0.010), body, &mut world.bodies);

@@ -43,13 +43,63 @@ pub enum ContactTiming {
     StepStart,
 }
 
+/// How Rapier's rigid contact between fingers and objects is turned off.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(
+    feature = "serde-serialize",
+    derive(serde::Serialize, serde::Deserialize)
+)]
+pub enum PairFilter {
+    /// A physics hook returns `None` for finger–object pairs (see
+    /// [`SoftFingerHooks`]). Composes with any hooks and collision groups of
+    /// the user; Rapier still meets every finger–object pair in its narrow
+    /// phase and cannot recycle their contacts.
+    #[default]
+    Hooks,
+    /// Collision groups keep finger–object pairs out of Rapier altogether:
+    /// a finger's memberships become `bit` alone and every object's filter
+    /// loses `bit`. No hook is needed and Rapier does no work for these
+    /// pairs. Exact only when `bit` is used by no other collider and every
+    /// collider that should touch a finger has `bit` in its filter (true of
+    /// Rapier's default filter, all groups). Set groups before registering.
+    CollisionGroups(Group),
+}
+
+/// When a step is split into several Rapier steps, for stiff contacts at
+/// large time steps.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde-serialize",
+    derive(serde::Serialize, serde::Deserialize)
+)]
+pub struct Substepping {
+    /// Largest ω dt allowed per Rapier step, ω being the stiffest contact
+    /// mode (an upper estimate from the contacts of the last step). Default 0.5.
+    pub max_omega_dt: f64,
+    /// Most Rapier steps per step. Default 64; 1 turns splitting off.
+    pub max_substeps: usize,
+}
+
+impl Default for Substepping {
+    fn default() -> Self {
+        Self {
+            max_omega_dt: 0.5,
+            max_substeps: 64,
+        }
+    }
+}
+
+impl Substepping {
+    /// Never split a step.
+    pub const OFF: Substepping = Substepping {
+        max_omega_dt: f64::INFINITY,
+        max_substeps: 1,
+    };
+}
+
 type Key = (u32, u32);
 
 fn key(h: ColliderHandle) -> Key {
-    h.0.into_raw_parts()
-}
-
-fn body_key(h: RigidBodyHandle) -> Key {
     h.0.into_raw_parts()
 }
 
@@ -63,6 +113,10 @@ struct FingerEntry {
     finger: SoftFinger,
     /// Whether the user had set FILTER_CONTACT_PAIRS on this collider.
     user_filter: bool,
+    /// The collision groups the user gave the collider.
+    user_groups: InteractionGroups,
+    /// cos and sin of the finger's local rotation.
+    local: (f64, f64),
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -73,26 +127,33 @@ struct FingerEntry {
 struct ObjectEntry {
     handle: ColliderHandle,
     outline: Outline,
+    user_groups: InteractionGroups,
 }
 
-#[derive(Clone, Debug, PartialEq)]
+/// The evolving state of one contact (its report is kept alongside).
+#[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(
     feature = "serde-serialize",
     derive(serde::Serialize, serde::Deserialize)
 )]
-struct ContactState {
+struct ContactDyn {
+    fi: u32,
+    oi: u32,
     /// Material angle φ \[rad\].
     phi: f64,
+    /// ψ \[rad\], followed continuously.
+    psi: f64,
+    /// The contact direction in the finger frame (unit), at the last evaluation.
+    dir: Vec2,
     /// Perimeter coordinate of the contact at the last evaluation \[mm\].
     s: f64,
     /// r_a at the last evaluation \[mm\].
     r_a: f64,
-    /// The last report (its handles are the pair).
-    report: ContactReport,
-    /// Set by [`SoftFingerPipeline::set_initial_shear`]: the next evaluation sets φ from the
-    /// preset shear, and the contact goes on (no new `Started`).
-    #[cfg_attr(feature = "serde-serialize", serde(default))]
+    /// Set by [`SoftFingerPipeline::set_initial_shear`]: the next evaluation
+    /// sets φ from the preset shear, and the contact goes on.
     reshear: bool,
+    /// Ends at this step (internal).
+    dead: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -106,22 +167,86 @@ struct Preset {
     delta_phi: f64,
 }
 
-/// A force and torque for one body, world units.
+/// The soft force and torque on one body, world units, summed over its contacts.
 #[derive(Clone, Copy, Debug)]
 struct Load {
     body: RigidBodyHandle,
-    force: Vector,
-    torque: Real,
+    force: Vec2,
+    torque: f64,
+}
+
+/// Role of a collider, looked up by its arena index.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct Role {
+    generation: u32,
+    /// 0 none, 1 finger, 2 object.
+    kind: u8,
+    index: u32,
+}
+
+/// What a step needs of a finger's or an object's collider and body, gathered
+/// once per step.
+#[derive(Clone, Copy, Debug)]
+struct Frame {
+    /// The collider exists, is enabled and is not a sensor.
+    ok: bool,
+    body: Option<RigidBodyHandle>,
+    ty: RigidBodyType,
+    moving: bool,
+    /// The collider's world pose at the evaluation time.
+    pose: Pose,
+    /// cos and sin of the frame: the finger frame (body and local rotation)
+    /// or the object collider's rotation.
+    rot: (f64, f64),
+    /// The body's centre of mass at the evaluation time \[world units\].
+    com: Vec2,
+    /// Effective inverse mass \[1/kg\] and inverse inertia \[1/(kg·m²)\].
+    inv_m: f64,
+    inv_i: f64,
+    solver_groups: InteractionGroups,
+    types: ActiveCollisionTypes,
+    /// The user asked for contact-pair filtering on the collider.
+    flagged: bool,
+}
+
+impl Default for Frame {
+    fn default() -> Self {
+        Self {
+            ok: false,
+            body: None,
+            ty: RigidBodyType::Fixed,
+            moving: false,
+            pose: Pose::IDENTITY,
+            rot: (1.0, 0.0),
+            com: Vec2::ZERO,
+            inv_m: 0.0,
+            inv_i: 0.0,
+            solver_groups: InteractionGroups::all(),
+            types: ActiveCollisionTypes::default(),
+            flagged: false,
+        }
+    }
 }
 
 /// Reused buffers: no allocation per step once they have grown.
 #[derive(Clone, Debug, Default)]
 struct Scratch {
-    candidates: Vec<(usize, usize)>,
-    next: Vec<ContactState>,
+    fingers: Vec<Frame>,
+    objects: Vec<Frame>,
     loads: Vec<Load>,
+    wakes: Vec<(RigidBodyHandle, bool)>,
+    additions: Vec<(ContactReport, ContactDyn)>,
+    merged_reports: Vec<ContactReport>,
+    merged_states: Vec<ContactDyn>,
     /// Bodies whose user force and torque were saved before the step.
     saved: Vec<(RigidBodyHandle, Vector, Real)>,
+    /// Per body arena index: the stamp of the step that last loaded it, and
+    /// its entry in `loads`.
+    body_stamp: Vec<(u32, u32)>,
+    /// Per body arena index: ω² accumulated this step, valid with `body_stamp2`.
+    omega2: Vec<(u32, f64)>,
+    cells: Vec<(i64, i64, u32)>,
+    kinematic: Vec<(RigidBodyHandle, Pose, Pose)>,
 }
 
 /// The soft-finger contacts of a Rapier world.
@@ -131,6 +256,11 @@ struct Scratch {
 /// step with [`Self::step`] or [`Self::step_world`] instead of Rapier's own
 /// step. Contact state is kept per finger–object pair and iterated in handle
 /// order, so runs are deterministic.
+///
+/// Pairs in reach are found with a neighbour list: every finger–object pair
+/// whose bounding circles come within a skin of half the largest finger
+/// radius, rebuilt (on a uniform grid) whenever a finger or object has moved
+/// by more than half the skin.
 #[derive(Clone, Debug)]
 #[cfg_attr(
     feature = "serde-serialize",
@@ -139,15 +269,30 @@ struct Scratch {
 pub struct SoftFingerPipeline {
     meters_per_unit: f64,
     timing: ContactTiming,
+    filter: PairFilter,
+    substepping: Substepping,
     fingers: Vec<FingerEntry>,
     objects: Vec<ObjectEntry>,
-    contacts: Vec<ContactState>,
-    presets: Vec<Preset>,
+    /// Reports and states of the contacts, in lockstep, sorted by (finger, object) index.
     reports: Vec<ContactReport>,
+    states: Vec<ContactDyn>,
+    presets: Vec<Preset>,
     events: Vec<ContactEvent>,
-    /// Whether every registered pair has been examined once (new pairs are
-    /// otherwise found through the narrow phase).
-    seeded: bool,
+    /// Neighbour list: (finger, object) index pairs in order.
+    neighbours: Vec<(u32, u32)>,
+    /// Centres \[world units\] of fingers and objects when the list was built.
+    ref_fingers: Vec<Vec2>,
+    ref_objects: Vec<Vec2>,
+    neighbours_valid: bool,
+    /// Upper estimate of the stiffest contact mode in the last step \[rad/s\].
+    omega_max: f64,
+    #[cfg_attr(feature = "serde-serialize", serde(skip))]
+    roles: Vec<Role>,
+    /// The roles (and contact indices) must be rebuilt before use.
+    #[cfg_attr(feature = "serde-serialize", serde(skip))]
+    roles_dirty: bool,
+    #[cfg_attr(feature = "serde-serialize", serde(skip))]
+    stamp: u32,
     #[cfg_attr(feature = "serde-serialize", serde(skip))]
     scratch: Scratch,
 }
@@ -158,6 +303,32 @@ impl Default for SoftFingerPipeline {
     }
 }
 
+/// The angle between two unit vectors with cross product `s` and dot product
+/// `c`: asin s by its series when the turn is small (|s| < 1e-2, c > 0: error
+/// below 1e-19, no division), else `atan2`.
+fn turn_angle(s: f64, c: f64) -> f64 {
+    if c > 0.0 && s.abs() < 1e-2 {
+        let s2 = s * s;
+        s * (1.0 + s2 * (1.0 / 6.0 + s2 * (3.0 / 40.0 + s2 * (5.0 / 112.0))))
+    } else {
+        s.atan2(c)
+    }
+}
+
+/// (cos x, sin x), by the series for small x (|x| < 1e-2: error below 1e-20).
+fn cos_sin(x: f64) -> (f64, f64) {
+    if x.abs() < 1e-2 {
+        let x2 = x * x;
+        (
+            1.0 - x2 * (0.5 - x2 * (1.0 / 24.0 - x2 / 720.0)),
+            x * (1.0 - x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 / 5040.0))),
+        )
+    } else {
+        let (s, c) = x.sin_cos();
+        (c, s)
+    }
+}
+
 impl SoftFingerPipeline {
     /// An empty pipeline for a world measured in metres.
     #[must_use]
@@ -165,13 +336,22 @@ impl SoftFingerPipeline {
         Self {
             meters_per_unit: 1.0,
             timing: ContactTiming::default(),
+            filter: PairFilter::default(),
+            substepping: Substepping::default(),
             fingers: Vec::new(),
             objects: Vec::new(),
-            contacts: Vec::new(),
-            presets: Vec::new(),
             reports: Vec::new(),
+            states: Vec::new(),
+            presets: Vec::new(),
             events: Vec::new(),
-            seeded: false,
+            neighbours: Vec::new(),
+            ref_fingers: Vec::new(),
+            ref_objects: Vec::new(),
+            neighbours_valid: false,
+            omega_max: 0.0,
+            roles: Vec::new(),
+            roles_dirty: false,
+            stamp: 0,
             scratch: Scratch::default(),
         }
     }
@@ -191,6 +371,20 @@ impl SoftFingerPipeline {
         self
     }
 
+    /// The same pipeline with another [`PairFilter`]. Set it before registering.
+    #[must_use]
+    pub fn with_pair_filter(mut self, filter: PairFilter) -> Self {
+        self.filter = filter;
+        self
+    }
+
+    /// The same pipeline with another [`Substepping`].
+    #[must_use]
+    pub fn with_substepping(mut self, substepping: Substepping) -> Self {
+        self.substepping = substepping;
+        self
+    }
+
     /// Metres per world length unit.
     #[must_use]
     pub fn meters_per_unit(&self) -> f64 {
@@ -203,31 +397,135 @@ impl SoftFingerPipeline {
         self.timing
     }
 
+    /// How rigid finger–object contact is turned off.
+    #[must_use]
+    pub fn pair_filter(&self) -> PairFilter {
+        self.filter
+    }
+
+    /// When steps are split.
+    #[must_use]
+    pub fn substepping(&self) -> Substepping {
+        self.substepping
+    }
+
+    /// Upper estimate of the stiffest contact mode in the last step \[rad/s\]:
+    /// Σ over a body's contacts of (∂F_r/∂δ_r + ∂F_φ/∂(r_a δ_φ)) (1/m + ρ²/I),
+    /// ρ the lever of the contact about the body's centre of mass; the largest
+    /// body's square root.
+    #[must_use]
+    pub fn omega_max(&self) -> f64 {
+        self.omega_max
+    }
+
+    /// How many Rapier steps a step of `dt` \[s\] is split into.
+    #[must_use]
+    pub fn substeps_for(&self, dt: f64) -> usize {
+        let want = (self.omega_max * dt / self.substepping.max_omega_dt).ceil();
+        if want.is_finite() && want > 1.0 {
+            (want as usize).min(self.substepping.max_substeps.max(1))
+        } else {
+            1
+        }
+    }
+
     fn mm_per_unit(&self) -> f64 {
         1000.0 * self.meters_per_unit
     }
 
+    fn role(&self, h: ColliderHandle) -> Option<Role> {
+        let (i, g) = key(h);
+        self.roles
+            .get(i as usize)
+            .copied()
+            .filter(|r| r.kind != 0 && r.generation == g)
+    }
+
     fn finger_index(&self, h: ColliderHandle) -> Option<usize> {
-        self.fingers
-            .binary_search_by_key(&key(h), |e| key(e.handle))
-            .ok()
+        if self.roles_dirty || (self.roles.is_empty() && !self.fingers.is_empty()) {
+            return self
+                .fingers
+                .binary_search_by_key(&key(h), |e| key(e.handle))
+                .ok();
+        }
+        self.role(h)
+            .filter(|r| r.kind == 1)
+            .map(|r| r.index as usize)
     }
 
     fn object_index(&self, h: ColliderHandle) -> Option<usize> {
-        self.objects
-            .binary_search_by_key(&key(h), |e| key(e.handle))
+        if self.roles_dirty || (self.roles.is_empty() && !self.objects.is_empty()) {
+            return self
+                .objects
+                .binary_search_by_key(&key(h), |e| key(e.handle))
+                .ok();
+        }
+        self.role(h)
+            .filter(|r| r.kind == 2)
+            .map(|r| r.index as usize)
+    }
+
+    fn contact_index(&self, finger: ColliderHandle, object: ColliderHandle) -> Option<usize> {
+        if self.roles_dirty {
+            // Indices are renumbered at the next step; search by handles meanwhile.
+            return self
+                .reports
+                .iter()
+                .position(|r| r.finger == finger && r.object == object);
+        }
+        let (fi, oi) = (
+            self.finger_index(finger)? as u32,
+            self.object_index(object)? as u32,
+        );
+        self.states
+            .binary_search_by_key(&(fi, oi), |c| (c.fi, c.oi))
             .ok()
     }
 
-    fn contact_index(
-        &self,
-        finger: ColliderHandle,
-        object: ColliderHandle,
-    ) -> Result<usize, usize> {
-        self.contacts
-            .binary_search_by_key(&(key(finger), key(object)), |c| {
-                (key(c.report.finger), key(c.report.object))
-            })
+    /// After any change of the registered colliders: roles, contact indices
+    /// and the neighbour list.
+    fn reindex(&mut self) {
+        self.roles.clear();
+        for (kind, handles) in [
+            (
+                1u8,
+                self.fingers.iter().map(|e| e.handle).collect::<Vec<_>>(),
+            ),
+            (
+                2u8,
+                self.objects.iter().map(|e| e.handle).collect::<Vec<_>>(),
+            ),
+        ] {
+            for (index, h) in handles.into_iter().enumerate() {
+                let (i, g) = key(h);
+                if self.roles.len() <= i as usize {
+                    self.roles.resize(i as usize + 1, Role::default());
+                }
+                self.roles[i as usize] = Role {
+                    generation: g,
+                    kind,
+                    index: index as u32,
+                };
+            }
+        }
+        // Contacts refer to fingers and objects by index: renumber, drop the
+        // ones whose collider is gone, and restore the order.
+        let mut pairs: Vec<(ContactReport, ContactDyn)> = Vec::with_capacity(self.states.len());
+        for (rep, st) in self.reports.iter().zip(&self.states) {
+            if let (Some(fi), Some(oi)) =
+                (self.finger_index(rep.finger), self.object_index(rep.object))
+            {
+                let mut st = *st;
+                st.fi = fi as u32;
+                st.oi = oi as u32;
+                pairs.push((*rep, st));
+            }
+        }
+        pairs.sort_by_key(|(_, s)| (s.fi, s.oi));
+        self.reports = pairs.iter().map(|p| p.0).collect();
+        self.states = pairs.iter().map(|p| p.1).collect();
+        self.neighbours_valid = false;
+        self.roles_dirty = false;
     }
 
     /// Whether `a`–`b` is a finger–object pair of this pipeline.
@@ -278,7 +576,16 @@ impl SoftFingerPipeline {
         let user_filter = co
             .active_hooks()
             .contains(ActiveHooks::FILTER_CONTACT_PAIRS);
-        co.set_active_hooks(co.active_hooks() | ActiveHooks::FILTER_CONTACT_PAIRS);
+        let user_groups = co.collision_groups();
+        match self.filter {
+            PairFilter::Hooks => {
+                co.set_active_hooks(co.active_hooks() | ActiveHooks::FILTER_CONTACT_PAIRS)
+            }
+            PairFilter::CollisionGroups(bit) => {
+                co.set_collision_groups(user_groups.with_memberships(bit))
+            }
+        }
+        let (s, c) = finger.local_rotation.sin_cos();
         let at = self
             .fingers
             .partition_point(|e| key(e.handle) < key(collider));
@@ -288,9 +595,11 @@ impl SoftFingerPipeline {
                 handle: collider,
                 finger,
                 user_filter,
+                user_groups,
+                local: (c, s),
             },
         );
-        self.seeded = false;
+        self.roles_dirty = true;
         Ok(())
     }
 
@@ -299,16 +608,16 @@ impl SoftFingerPipeline {
     pub fn insert_object(
         &mut self,
         collider: ColliderHandle,
-        colliders: &ColliderSet,
+        colliders: &mut ColliderSet,
     ) -> Result<(), SoftFingerError> {
         self.check_unit()?;
         if self.object_index(collider).is_some() || self.finger_index(collider).is_some() {
             return Err(SoftFingerError::AlreadyRegistered(collider));
         }
-        let co = colliders
-            .get(collider)
-            .ok_or(SoftFingerError::UnknownCollider(collider))?;
         let mm = self.mm_per_unit();
+        let co = colliders
+            .get_mut(collider)
+            .ok_or(SoftFingerError::UnknownCollider(collider))?;
         let shape = co.shape();
         let vertices: Vec<Vec2> = if let Some(c) = shape.as_cuboid() {
             let (hx, hy) = (f(c.half_extents.x) * mm, f(c.half_extents.y) * mm);
@@ -325,6 +634,10 @@ impl SoftFingerPipeline {
         };
         let outline =
             Outline::new(vertices).ok_or(SoftFingerError::ObjectNotConvexPolygon(collider))?;
+        let user_groups = co.collision_groups();
+        if let PairFilter::CollisionGroups(bit) = self.filter {
+            co.set_collision_groups(user_groups.with_filter(user_groups.filter - bit));
+        }
         let at = self
             .objects
             .partition_point(|e| key(e.handle) < key(collider));
@@ -333,9 +646,10 @@ impl SoftFingerPipeline {
             ObjectEntry {
                 handle: collider,
                 outline,
+                user_groups,
             },
         );
-        self.seeded = false;
+        self.roles_dirty = true;
         Ok(())
     }
 
@@ -352,62 +666,77 @@ impl SoftFingerPipeline {
         }
     }
 
+    fn ensure_roles(&mut self) {
+        let expected = !(self.fingers.is_empty() && self.objects.is_empty());
+        if self.roles_dirty || (expected && self.roles.is_empty()) {
+            self.reindex();
+        }
+    }
+
     /// Unregisters a finger, ending its contacts and giving the collider back
-    /// the hooks flags the user had set.
+    /// the hooks flags and collision groups the user had set.
     pub fn remove_finger(
         &mut self,
         collider: ColliderHandle,
         colliders: &mut ColliderSet,
     ) -> Option<SoftFinger> {
+        self.ensure_roles();
         let i = self.finger_index(collider)?;
+        self.end_contacts(|st| st.fi as usize == i);
         let e = self.fingers.remove(i);
         if let Some(co) = colliders.get_mut(collider) {
-            if !e.user_filter {
-                co.set_active_hooks(co.active_hooks() - ActiveHooks::FILTER_CONTACT_PAIRS);
+            match self.filter {
+                PairFilter::Hooks if !e.user_filter => {
+                    co.set_active_hooks(co.active_hooks() - ActiveHooks::FILTER_CONTACT_PAIRS);
+                }
+                PairFilter::CollisionGroups(_) => co.set_collision_groups(e.user_groups),
+                PairFilter::Hooks => {}
             }
         }
-        self.drop_contacts(|c| c.report.finger == collider);
+        self.reindex();
         Some(e.finger)
     }
 
-    /// Unregisters an object, ending its contacts.
-    pub fn remove_object(&mut self, collider: ColliderHandle) -> bool {
+    /// Unregisters an object, ending its contacts and giving the collider back
+    /// its collision groups.
+    pub fn remove_object(&mut self, collider: ColliderHandle, colliders: &mut ColliderSet) -> bool {
+        self.ensure_roles();
         let Some(i) = self.object_index(collider) else {
             return false;
         };
-        self.objects.remove(i);
-        self.drop_contacts(|c| c.report.object == collider);
+        self.end_contacts(|st| st.oi as usize == i);
+        let e = self.objects.remove(i);
+        if let (PairFilter::CollisionGroups(_), Some(co)) =
+            (self.filter, colliders.get_mut(collider))
+        {
+            co.set_collision_groups(e.user_groups);
+        }
+        self.reindex();
         true
     }
 
-    fn drop_contacts(&mut self, pred: impl Fn(&ContactState) -> bool) {
-        let events = &mut self.events;
-        self.contacts.retain(|c| {
-            if pred(c) {
-                events.push(ContactEvent::Ended {
-                    finger: c.report.finger,
-                    object: c.report.object,
+    fn end_contacts(&mut self, pred: impl Fn(&ContactDyn) -> bool) {
+        let mut k = 0;
+        for j in 0..self.states.len() {
+            if pred(&self.states[j]) {
+                self.events.push(ContactEvent::Ended {
+                    finger: self.reports[j].finger,
+                    object: self.reports[j].object,
                 });
-                false
             } else {
-                true
+                self.states[k] = self.states[j];
+                self.reports[k] = self.reports[j];
+                k += 1;
             }
-        });
-        self.reports.retain(|r| {
-            !pred(&ContactState {
-                phi: 0.0,
-                s: 0.0,
-                r_a: 0.0,
-                report: *r,
-                reshear: false,
-            })
-        });
+        }
+        self.states.truncate(k);
+        self.reports.truncate(k);
     }
 
     /// Presets the shear δ_φ \[rad\] a contact between `finger` and `object`
     /// starts with (instead of the finger's `initial_shear`). An existing
     /// contact of the pair has its material angle reset so that δ_φ takes
-    /// this value at the next step.
+    /// this value at the next step; it carries on as the same contact.
     pub fn set_initial_shear(
         &mut self,
         finger: ColliderHandle,
@@ -432,8 +761,9 @@ impl SoftFingerPipeline {
                 delta_phi,
             });
         }
-        if let Ok(i) = self.contact_index(finger, object) {
-            self.contacts[i].reshear = true;
+        self.ensure_roles();
+        if let Some(i) = self.contact_index(finger, object) {
+            self.states[i].reshear = true;
         }
         Ok(())
     }
@@ -448,9 +778,7 @@ impl SoftFingerPipeline {
     /// The report of one pair after the last step, if they are in contact.
     #[must_use]
     pub fn report(&self, finger: ColliderHandle, object: ColliderHandle) -> Option<&ContactReport> {
-        self.contact_index(finger, object)
-            .ok()
-            .map(|i| &self.contacts[i].report)
+        self.contact_index(finger, object).map(|i| &self.reports[i])
     }
 
     /// Contacts that began or ended in the last step.
@@ -466,27 +794,41 @@ impl SoftFingerPipeline {
     }
 
     /// One step of a [`PhysicsWorld`], in place of
-    /// [`PhysicsWorld::step_with_events`].
+    /// [`PhysicsWorld::step_with_events`]. Split into several Rapier steps
+    /// when the contacts are too stiff for `dt` (see [`Substepping`]);
+    /// position-based kinematic bodies then move to their targets in equal
+    /// parts.
     pub fn step_world(
         &mut self,
         world: &mut PhysicsWorld,
         hooks: &dyn PhysicsHooks,
         events: &dyn EventHandler,
     ) {
-        self.begin_step(
-            &world.integration_parameters,
-            &mut world.islands,
-            &world.narrow_phase,
-            &mut world.bodies,
-            &world.colliders,
-            hooks,
-        );
-        world.step_with_events(&SoftFingerHooks::new(self, hooks), events);
-        self.end_step(&mut world.bodies);
+        let params = world.integration_parameters;
+        let k = self.substeps_for(f(params.dt));
+        if k > 1 {
+            world.integration_parameters = split_params(&params, k);
+            self.collect_kinematic(&world.bodies);
+        }
+        for j in 1..=k {
+            if k > 1 {
+                self.move_kinematic(&mut world.bodies, j, k);
+            }
+            self.begin_step(
+                &world.integration_parameters,
+                &mut world.islands,
+                &mut world.bodies,
+                &world.colliders,
+                hooks,
+            );
+            world.step_with_events(&SoftFingerHooks::new(self, hooks), events);
+            self.end_step(&mut world.bodies);
+        }
+        world.integration_parameters = params;
     }
 
     /// One step, in place of [`PhysicsPipeline::step`] (same arguments, the
-    /// pipeline first).
+    /// pipeline first), split like [`Self::step_world`].
     #[allow(clippy::too_many_arguments)]
     pub fn step(
         &mut self,
@@ -505,46 +847,75 @@ impl SoftFingerPipeline {
         hooks: &dyn PhysicsHooks,
         events: &dyn EventHandler,
     ) {
-        self.begin_step(
-            integration_parameters,
-            islands,
-            narrow_phase,
-            bodies,
-            colliders,
-            hooks,
-        );
-        pipeline.step(
-            gravity,
-            integration_parameters,
-            islands,
-            broad_phase,
-            narrow_phase,
-            bodies,
-            colliders,
-            impulse_joints,
-            multibody_joints,
-            soft_bodies,
-            ccd_solver,
-            &SoftFingerHooks::new(self, hooks),
-            events,
-        );
-        self.end_step(bodies);
+        let k = self.substeps_for(f(integration_parameters.dt));
+        let params = if k > 1 {
+            split_params(integration_parameters, k)
+        } else {
+            *integration_parameters
+        };
+        if k > 1 {
+            self.collect_kinematic(bodies);
+        }
+        for j in 1..=k {
+            if k > 1 {
+                self.move_kinematic(bodies, j, k);
+            }
+            self.begin_step(&params, islands, bodies, colliders, hooks);
+            pipeline.step(
+                gravity,
+                &params,
+                islands,
+                broad_phase,
+                narrow_phase,
+                bodies,
+                colliders,
+                impulse_joints,
+                multibody_joints,
+                soft_bodies,
+                ccd_solver,
+                &SoftFingerHooks::new(self, hooks),
+                events,
+            );
+            self.end_step(bodies);
+        }
+    }
+
+    fn collect_kinematic(&mut self, bodies: &RigidBodySet) {
+        self.scratch.kinematic.clear();
+        for (h, b) in bodies.iter() {
+            if b.body_type() == RigidBodyType::KinematicPositionBased
+                && b.next_position() != b.position()
+            {
+                self.scratch
+                    .kinematic
+                    .push((h, *b.position(), *b.next_position()));
+            }
+        }
+    }
+
+    fn move_kinematic(&self, bodies: &mut RigidBodySet, j: usize, k: usize) {
+        for &(h, from, to) in &self.scratch.kinematic {
+            if let Some(b) = bodies.get_mut(h) {
+                b.set_next_kinematic_position(from.lerp(&to, r(j as f64 / k as f64)));
+            }
+        }
     }
 
     /// The first half of a step, for callers that drive Rapier themselves:
     /// updates every contact from the step-start configuration and adds the
     /// soft forces to the bodies. Then step Rapier with [`Self::hooks`] and
-    /// call [`Self::end_step`].
+    /// call [`Self::end_step`]. (This does not split stiff steps.)
     pub fn begin_step(
         &mut self,
         params: &IntegrationParameters,
         islands: &mut IslandManager,
-        narrow_phase: &NarrowPhase,
         bodies: &mut RigidBodySet,
         colliders: &ColliderSet,
         user_hooks: &dyn PhysicsHooks,
     ) {
+        self.ensure_roles();
         self.events.clear();
+        self.stamp = self.stamp.wrapping_add(1).max(1);
         let dt = f(params.dt);
         let n = params.num_solver_iterations.max(1) as f64;
         let alpha = match self.timing {
@@ -552,59 +923,147 @@ impl SoftFingerPipeline {
             ContactTiming::StepStart => 0.0,
         };
         let mut scratch = std::mem::take(&mut self.scratch);
-        self.collect_candidates(narrow_phase, &mut scratch.candidates);
-        scratch.next.clear();
+        let mpu = self.meters_per_unit;
+        gather(
+            &mut scratch.fingers,
+            self.fingers.iter().map(|e| (e.handle, Some(e.local))),
+            bodies,
+            colliders,
+            dt,
+            alpha,
+            mpu,
+        );
+        gather(
+            &mut scratch.objects,
+            self.objects.iter().map(|e| (e.handle, None)),
+            bodies,
+            colliders,
+            dt,
+            alpha,
+            mpu,
+        );
+        self.update_neighbours(&mut scratch);
         scratch.loads.clear();
-        let mut cursor = 0;
-        for &(fi, oi) in &scratch.candidates {
-            let (fh, oh) = (self.fingers[fi].handle, self.objects[oi].handle);
-            // Candidates and contacts are both in (finger, object) key order.
-            while cursor < self.contacts.len()
-                && (
-                    key(self.contacts[cursor].report.finger),
-                    key(self.contacts[cursor].report.object),
-                ) < (key(fh), key(oh))
-            {
-                cursor += 1;
-            }
-            let old = self
-                .contacts
-                .get(cursor)
-                .filter(|c| c.report.finger == fh && c.report.object == oh);
-            let ctx = PairContext {
-                pipeline: self,
-                fi,
-                oi,
-                old,
-                dt,
-                alpha,
-            };
-            match ctx.evaluate(islands, bodies, colliders, user_hooks) {
-                Outcome::Touching(state, loads) => {
-                    if state.report.flags.started {
-                        self.events.push(ContactEvent::Started {
-                            finger: fh,
-                            object: oh,
-                        });
-                    }
-                    scratch.loads.extend(loads.into_iter().flatten());
-                    scratch.next.push(state);
+        scratch.wakes.clear();
+        scratch.additions.clear();
+        let stamp = self.stamp;
+        let finger_frames = std::mem::take(&mut scratch.fingers);
+        let object_frames = std::mem::take(&mut scratch.objects);
+        let ctx = EvalContext {
+            finger_frames: &finger_frames,
+            object_frames: &object_frames,
+            fingers: &self.fingers,
+            objects: &self.objects,
+            presets: &self.presets,
+            mm: self.mm_per_unit(),
+            inv_mm: 1.0 / self.mm_per_unit(),
+            meters_per_unit: mpu,
+            inv_meters_per_unit: 1.0 / mpu,
+            bodies,
+            colliders,
+            user_hooks,
+            stamp,
+        };
+        let mut omega_max2 = 0.0f64;
+        // Walk the neighbour list and the contacts together: both are in
+        // (finger, object) order, and every contact is a neighbour pair unless
+        // the list was just rebuilt without it.
+        let (mut i, mut j) = (0usize, 0usize);
+        let mut any_dead = false;
+        loop {
+            let nk = self.neighbours.get(i).copied();
+            let ck = self.states.get(j).map(|s| (s.fi, s.oi));
+            let (pair, old) = match (nk, ck) {
+                (None, None) => break,
+                (Some(a), Some(b)) if a == b => {
+                    i += 1;
+                    j += 1;
+                    (a, Some(j - 1))
                 }
-                Outcome::Asleep(state) => scratch.next.push(state),
+                (Some(a), Some(b)) if a < b => {
+                    i += 1;
+                    (a, None)
+                }
+                (Some(a), None) => {
+                    i += 1;
+                    (a, None)
+                }
+                (_, Some(b)) => {
+                    j += 1;
+                    (b, Some(j - 1))
+                }
+            };
+            let old_state = old.map(|k| (&self.reports[k], &self.states[k]));
+            match ctx.evaluate(pair, old_state, &mut scratch) {
+                Outcome::Touching(rep, st, w2) => {
+                    omega_max2 = omega_max2.max(w2);
+                    match old {
+                        Some(k) => {
+                            self.reports[k] = rep;
+                            self.states[k] = st;
+                        }
+                        None => {
+                            self.events.push(ContactEvent::Started {
+                                finger: rep.finger,
+                                object: rep.object,
+                            });
+                            scratch.additions.push((rep, st));
+                        }
+                    }
+                }
+                Outcome::Asleep => {
+                    if let Some(k) = old {
+                        self.reports[k].flags.started = false;
+                    }
+                }
                 Outcome::None => {
-                    if old.is_some() {
+                    if let Some(k) = old {
                         self.events.push(ContactEvent::Ended {
-                            finger: fh,
-                            object: oh,
+                            finger: self.reports[k].finger,
+                            object: self.reports[k].object,
                         });
+                        self.states[k].dead = true;
+                        any_dead = true;
                     }
                 }
             }
         }
-        std::mem::swap(&mut self.contacts, &mut scratch.next);
-        self.reports.clear();
-        self.reports.extend(self.contacts.iter().map(|c| c.report));
-        apply_loads(&mut scratch, bodies);
+        self.omega_max = omega_max2.sqrt();
+        scratch.fingers = finger_frames;
+        scratch.objects = object_frames;
+        if any_dead {
+            let mut k = 0;
+            for j in 0..self.states.len() {
+                if !self.states[j].dead {
+                    self.states[k] = self.states[j];
+                    self.reports[k] = self.reports[j];
+                    k += 1;
+                }
+            }
+            self.states.truncate(k);
+            self.reports.truncate(k);
+        }
+        if !scratch.additions.is_empty() {
+            merge_additions(&mut self.reports, &mut self.states, &mut scratch);
+        }
+        for &(h, strong) in &scratch.wakes {
+            if bodies.get(h).is_some_and(|b| b.is_sleeping()) {
+                islands.wake_up(bodies, h, strong);
+            } else if let Some(b) = bodies.get_mut(h) {
+                b.wake_up(strong);
+            }
+        }
+        scratch.saved.clear();
+        for l in &scratch.loads {
+            let Some(b) = bodies.get_mut(l.body) else {
+                continue;
+            };
+            scratch
+                .saved
+                .push((l.body, b.user_force(), b.user_torque()));
+            b.add_force(vr(l.force), false);
+            b.add_torque(r(l.torque), false);
+        }
         self.scratch = scratch;
     }
 
@@ -615,86 +1074,274 @@ impl SoftFingerPipeline {
             if let Some(b) = bodies.get_mut(h) {
                 b.reset_forces(false);
                 b.reset_torques(false);
-                b.add_force(force, false);
-                b.add_torque(torque, false);
+                if force != Vector::ZERO {
+                    b.add_force(force, false);
+                }
+                if torque != 0.0 {
+                    b.add_torque(torque, false);
+                }
             }
         }
         self.scratch.saved.clear();
     }
 
-    /// Every pair to look at this step, in key order: the pairs in contact,
-    /// the narrow phase's finger pairs, and (once after each registration)
-    /// every finger–object pair.
-    fn collect_candidates(&mut self, narrow_phase: &NarrowPhase, out: &mut Vec<(usize, usize)>) {
-        out.clear();
-        for c in &self.contacts {
-            if let (Some(fi), Some(oi)) = (
-                self.finger_index(c.report.finger),
-                self.object_index(c.report.object),
-            ) {
-                out.push((fi, oi));
+    /// Rebuilds the neighbour list if it is stale: after a registration, or
+    /// when a finger or object has moved by more than half the skin.
+    fn update_neighbours(&mut self, scratch: &mut Scratch) {
+        let mm = self.mm_per_unit();
+        let max_r = self
+            .fingers
+            .iter()
+            .map(|e| e.finger.fingertip.radius)
+            .fold(0.0, f64::max)
+            / mm;
+        let skin = 0.5 * max_r;
+        let centre = |fr: &Frame| {
+            if fr.ok {
+                v64(fr.pose.translation)
+            } else {
+                Vec2::new(f64::NAN, f64::NAN)
+            }
+        };
+        if self.neighbours_valid
+            && self.ref_fingers.len() == scratch.fingers.len()
+            && self.ref_objects.len() == scratch.objects.len()
+        {
+            let limit2 = 0.25 * skin * skin;
+            // A collider that appears or disappears (NaN on one side) also counts as moved.
+            let moved = |refs: &[Vec2], frames: &[Frame]| {
+                frames.iter().zip(refs).any(|(fr, &r0)| {
+                    let d = centre(fr) - r0;
+                    (d.dot(d) > limit2 || d.dot(d).is_nan()) && (fr.ok || r0.is_finite())
+                })
+            };
+            if !moved(&self.ref_fingers, &scratch.fingers)
+                && !moved(&self.ref_objects, &scratch.objects)
+            {
+                return;
             }
         }
+        // Rebuild on a grid of cells as wide as the largest reach.
+        self.ref_fingers.clear();
+        self.ref_fingers.extend(scratch.fingers.iter().map(centre));
+        self.ref_objects.clear();
+        self.ref_objects.extend(scratch.objects.iter().map(centre));
+        let bound = |e: &ObjectEntry| e.outline.bounding_radius() / mm;
+        let max_bound = self.objects.iter().map(bound).fold(0.0, f64::max);
+        let cell = (max_bound + max_r + skin).max(1e-12);
+        let cell_of = |p: Vec2| ((p.x / cell).floor() as i64, (p.y / cell).floor() as i64);
+        let cells = &mut scratch.cells;
+        cells.clear();
+        for (oi, p) in self.ref_objects.iter().enumerate() {
+            if p.is_finite() {
+                let (cx, cy) = cell_of(*p);
+                cells.push((cx, cy, oi as u32));
+            }
+        }
+        cells.sort_unstable();
+        self.neighbours.clear();
         for (fi, fe) in self.fingers.iter().enumerate() {
-            for pair in narrow_phase.contact_pairs_with(fe.handle) {
-                let other = if pair.collider1 == fe.handle {
-                    pair.collider2
-                } else {
-                    pair.collider1
-                };
-                if let Some(oi) = self.object_index(other) {
-                    out.push((fi, oi));
+            let p = self.ref_fingers[fi];
+            if !p.is_finite() {
+                continue;
+            }
+            let reach_f = fe.finger.fingertip.radius / mm + skin;
+            let (cx, cy) = cell_of(p);
+            let start = self.neighbours.len();
+            for x in cx - 1..=cx + 1 {
+                let lo = cells.partition_point(|c| (c.0, c.1) < (x, cy - 1));
+                let hi = cells.partition_point(|c| (c.0, c.1) <= (x, cy + 1));
+                for c in &cells[lo..hi] {
+                    let oi = c.2 as usize;
+                    let d = p - self.ref_objects[oi];
+                    let reach = reach_f + bound(&self.objects[oi]);
+                    if d.dot(d) < reach * reach {
+                        self.neighbours.push((fi as u32, oi as u32));
+                    }
                 }
             }
+            self.neighbours[start..].sort_unstable();
         }
-        if !self.seeded {
-            for fi in 0..self.fingers.len() {
-                for oi in 0..self.objects.len() {
-                    out.push((fi, oi));
-                }
-            }
-            self.seeded = true;
-        }
-        out.sort_unstable();
-        out.dedup();
+        self.neighbours_valid = true;
     }
 }
 
-/// Adds the loads to their bodies, saving each body's user force and torque
-/// first.
-fn apply_loads(scratch: &mut Scratch, bodies: &mut RigidBodySet) {
-    scratch.loads.sort_by_key(|l| body_key(l.body));
-    scratch.saved.clear();
-    for l in &scratch.loads {
-        let Some(b) = bodies.get_mut(l.body) else {
+/// Gathers, once per step, what the contacts need of each collider and its
+/// body. `local` is a finger's (cos, sin) of its local rotation; `None` for
+/// objects.
+fn gather(
+    out: &mut Vec<Frame>,
+    entries: impl Iterator<Item = (ColliderHandle, Option<(f64, f64)>)>,
+    bodies: &RigidBodySet,
+    colliders: &ColliderSet,
+    dt: f64,
+    alpha: f64,
+    meters_per_unit: f64,
+) {
+    out.clear();
+    for (h, local) in entries {
+        let Some(co) = colliders
+            .get(h)
+            .filter(|c| c.is_enabled() && !c.is_sensor())
+        else {
+            out.push(Frame::default());
             continue;
         };
-        if scratch.saved.last().is_none_or(|s| s.0 != l.body) {
-            scratch
-                .saved
-                .push((l.body, b.user_force(), b.user_torque()));
+        let handle = co.parent();
+        let body = handle.and_then(|p| bodies.get(p));
+        let unit = |q: Rotation| {
+            let (c, s) = (f(q.re), f(q.im));
+            let n = (c * c + s * s).sqrt();
+            (c / n, s / n)
+        };
+        let flagged = co
+            .active_hooks()
+            .contains(ActiveHooks::FILTER_CONTACT_PAIRS);
+        let (solver_groups, types) = (co.solver_groups(), co.active_collision_types());
+        let ty = body.map_or(RigidBodyType::Fixed, |b| b.body_type());
+        // A fixed body needs its pose only.
+        let (pose, bpose) = if ty == RigidBodyType::Fixed {
+            match (body, co.position_wrt_parent()) {
+                (Some(b), Some(rel)) => (*b.position() * *rel, Some(*b.position())),
+                _ => (*co.position(), None),
+            }
+        } else {
+            collider_pose(co, body, dt, alpha)
+        };
+        let rot = match local {
+            Some((lc, ls)) => {
+                let (bc, bs) = unit(bpose.unwrap_or(pose).rotation);
+                (bc * lc - bs * ls, bs * lc + bc * ls)
+            }
+            None => unit(pose.rotation),
+        };
+        let mut fr = Frame {
+            ok: true,
+            body: handle,
+            ty,
+            pose,
+            rot,
+            solver_groups,
+            types,
+            flagged,
+            ..Frame::default()
+        };
+        if let (Some(b), false) = (body, ty == RigidBodyType::Fixed) {
+            fr.moving = moving(b);
+            let mp = b.mass_properties();
+            fr.com = match (alpha == 0.0, bpose) {
+                (false, Some(bp)) => v64(bp.transform_point(mp.local_mprops.local_com)),
+                _ => v64(mp.world_com),
+            };
+            fr.inv_m = f(mp.effective_inv_mass.x.max(mp.effective_inv_mass.y));
+            fr.inv_i = f(mp.effective_world_inv_inertia) / (meters_per_unit * meters_per_unit);
+        } else if let Some(b) = body {
+            fr.com = v64(b.mass_properties().world_com);
         }
-        b.add_force(l.force, false);
-        b.add_torque(l.torque, false);
+        out.push(fr);
     }
 }
 
+/// Integration parameters for one of `k` equal parts of a step.
+fn split_params(params: &IntegrationParameters, k: usize) -> IntegrationParameters {
+    let mut p = *params;
+    p.dt = r(f(params.dt) / k as f64);
+    // Keep the solver's own substep length: the user's n substeps spread over k steps.
+    p.num_solver_iterations = params.num_solver_iterations.div_ceil(k).max(1);
+    p
+}
+
+/// Inserts the new contacts into the sorted contact lists.
+fn merge_additions(
+    reports: &mut Vec<ContactReport>,
+    states: &mut Vec<ContactDyn>,
+    scratch: &mut Scratch,
+) {
+    scratch.additions.sort_by_key(|(_, s)| (s.fi, s.oi));
+    scratch.merged_reports.clear();
+    scratch.merged_states.clear();
+    let (mut a, mut b) = (0, 0);
+    while a < states.len() || b < scratch.additions.len() {
+        let take_old = b >= scratch.additions.len()
+            || (a < states.len()
+                && (states[a].fi, states[a].oi)
+                    < (scratch.additions[b].1.fi, scratch.additions[b].1.oi));
+        if take_old {
+            scratch.merged_reports.push(reports[a]);
+            scratch.merged_states.push(states[a]);
+            a += 1;
+        } else {
+            scratch.merged_reports.push(scratch.additions[b].0);
+            scratch.merged_states.push(scratch.additions[b].1);
+            b += 1;
+        }
+    }
+    std::mem::swap(reports, &mut scratch.merged_reports);
+    std::mem::swap(states, &mut scratch.merged_states);
+}
+
+#[allow(clippy::large_enum_variant)] // built and consumed at once, never stored
 enum Outcome {
-    /// In contact: the new state and the loads on the object and the finger.
-    Touching(ContactState, [Option<Load>; 2]),
-    /// Nothing moved: the state is kept as it was.
-    Asleep(ContactState),
+    /// In contact: the new report and state, and the largest ω² of its bodies.
+    Touching(ContactReport, ContactDyn, f64),
+    /// Nothing moved: the contact is kept as it was.
+    Asleep,
     /// Not in contact.
     None,
 }
 
-struct PairContext<'a> {
-    pipeline: &'a SoftFingerPipeline,
-    fi: usize,
-    oi: usize,
-    old: Option<&'a ContactState>,
-    dt: f64,
-    alpha: f64,
+struct EvalContext<'a> {
+    finger_frames: &'a [Frame],
+    object_frames: &'a [Frame],
+    fingers: &'a [FingerEntry],
+    objects: &'a [ObjectEntry],
+    presets: &'a [Preset],
+    mm: f64,
+    inv_mm: f64,
+    meters_per_unit: f64,
+    inv_meters_per_unit: f64,
+    bodies: &'a RigidBodySet,
+    colliders: &'a ColliderSet,
+    user_hooks: &'a dyn PhysicsHooks,
+    stamp: u32,
+}
+
+/// Adds a load to a body's entry of this step, creating it on first touch;
+/// returns the body's accumulated ω² (an entry per body keeps it).
+fn add_load(
+    scratch: &mut Scratch,
+    stamp: u32,
+    body: RigidBodyHandle,
+    force: Vec2,
+    torque: f64,
+    omega2: f64,
+) -> f64 {
+    let i = body.0.into_raw_parts().0 as usize;
+    if scratch.body_stamp.len() <= i {
+        scratch.body_stamp.resize(i + 1, (0, 0));
+    }
+    if scratch.omega2.len() <= i {
+        scratch.omega2.resize(i + 1, (0, 0.0));
+    }
+    let slot = scratch.body_stamp[i];
+    if slot.0 == stamp {
+        let l = &mut scratch.loads[slot.1 as usize];
+        l.force = l.force + force;
+        l.torque += torque;
+    } else {
+        scratch.body_stamp[i] = (stamp, scratch.loads.len() as u32);
+        scratch.loads.push(Load {
+            body,
+            force,
+            torque,
+        });
+    }
+    let w = &mut scratch.omega2[i];
+    if w.0 != stamp {
+        *w = (stamp, 0.0);
+    }
+    w.1 += omega2;
+    w.1
 }
 
 /// Whether a body takes part in this step's motion.
@@ -715,107 +1362,95 @@ fn eval_body_pose(b: &RigidBody, dt: f64, alpha: f64) -> Pose {
         RigidBodyType::Fixed => *b.position(),
         RigidBodyType::KinematicPositionBased => b.position().lerp(b.next_position(), r(alpha)),
         _ => {
-            let tau = r(alpha * dt);
-            let turn = Rotation::new(b.angvel() * tau);
+            let tau = alpha * dt;
+            let w = f(b.angvel());
+            if w == 0.0 && b.linvel() == Vector::ZERO {
+                return *b.position();
+            }
+            let (c, s) = cos_sin(w * tau);
+            let turn = Rotation { re: r(c), im: r(s) };
             let com = b.center_of_mass();
             let origin = b.position().translation;
-            let moved = com + b.linvel() * tau + turn * (origin - com);
+            let moved = com + b.linvel() * r(tau) + turn * (origin - com);
             Pose::from_parts(moved, turn * b.position().rotation)
         }
     }
 }
 
-impl PairContext<'_> {
+/// A collider's world pose at the fraction `alpha` of the step, and its
+/// body's pose.
+fn collider_pose(
+    co: &Collider,
+    body: Option<&RigidBody>,
+    dt: f64,
+    alpha: f64,
+) -> (Pose, Option<Pose>) {
+    match (body, co.position_wrt_parent()) {
+        (Some(b), Some(rel)) => {
+            let bp = eval_body_pose(b, dt, alpha);
+            (bp * *rel, Some(bp))
+        }
+        _ => (*co.position(), None),
+    }
+}
+
+impl EvalContext<'_> {
     fn evaluate(
         &self,
-        islands: &mut IslandManager,
-        bodies: &mut RigidBodySet,
-        colliders: &ColliderSet,
-        user_hooks: &dyn PhysicsHooks,
+        (fi, oi): (u32, u32),
+        old: Option<(&ContactReport, &ContactDyn)>,
+        scratch: &mut Scratch,
     ) -> Outcome {
-        let p = self.pipeline;
-        let fe = &p.fingers[self.fi];
-        let oe = &p.objects[self.oi];
-        let (Some(fco), Some(oco)) = (colliders.get(fe.handle), colliders.get(oe.handle)) else {
-            return Outcome::None;
-        };
-        if !fco.is_enabled() || !oco.is_enabled() || fco.is_sensor() || oco.is_sensor() {
+        let fe = &self.fingers[fi as usize];
+        let oe = &self.objects[oi as usize];
+        let ff = &self.finger_frames[fi as usize];
+        let of = &self.object_frames[oi as usize];
+        if !ff.ok || !of.ok || !fe.user_groups.test(oe.user_groups) {
             return Outcome::None;
         }
-        if !fco.collision_groups().test(oco.collision_groups()) {
+        // Solver groups say whether Rapier computes contact forces for a pair;
+        // the soft contact is one.
+        if !ff.solver_groups.test(of.solver_groups) {
             return Outcome::None;
         }
-        // Solver groups say whether Rapier computes contact forces for a pair; the soft
-        // contact is one.
-        if !fco.solver_groups().test(oco.solver_groups()) {
+        let (t1, t2) = (ff.ty, of.ty);
+        if !(ff.types.test(t1, t2) || of.types.test(t1, t2)) {
             return Outcome::None;
         }
-        let (fb, ob) = (fco.parent(), oco.parent());
-        let ty = |h: Option<RigidBodyHandle>| {
-            h.and_then(|h| bodies.get(h))
-                .map_or(RigidBodyType::Fixed, |b| b.body_type())
-        };
-        let (t1, t2) = (ty(fb), ty(ob));
-        if !(fco.active_collision_types().test(t1, t2) || oco.active_collision_types().test(t1, t2))
-        {
-            return Outcome::None;
-        }
-        let object_flagged = oco
-            .active_hooks()
-            .contains(ActiveHooks::FILTER_CONTACT_PAIRS);
-        if fe.user_filter || object_flagged {
+        if fe.user_filter || of.flagged {
             let ctx = PairFilterContext {
-                bodies,
-                colliders,
+                bodies: self.bodies,
+                colliders: self.colliders,
                 collider1: fe.handle,
                 collider2: oe.handle,
-                rigid_body1: fb,
-                rigid_body2: ob,
+                rigid_body1: ff.body,
+                rigid_body2: of.body,
             };
-            if user_hooks.filter_contact_pair(&ctx).is_none() {
+            if self.user_hooks.filter_contact_pair(&ctx).is_none() {
                 return Outcome::None;
             }
         }
         // Sleep: nothing to do while neither side moves.
-        let finger_moving = fb.and_then(|h| bodies.get(h)).is_some_and(moving);
-        let object_moving = ob.and_then(|h| bodies.get(h)).is_some_and(moving);
-        if !finger_moving && !object_moving {
-            if let Some(old) = self.old.filter(|o| !o.reshear) {
-                let mut kept = old.clone();
-                kept.report.flags.started = false;
-                return Outcome::Asleep(kept);
-            }
+        let reshear = old.is_some_and(|(_, s)| s.reshear);
+        if !ff.moving && !of.moving && old.is_some() && !reshear {
+            return Outcome::Asleep;
         }
         let object_dynamic = t2 == RigidBodyType::Dynamic;
         let finger_dynamic = t1 == RigidBodyType::Dynamic;
-        if finger_moving && object_dynamic && !object_moving {
-            if let Some(h) = ob {
-                islands.wake_up(bodies, h, true);
+        if ff.moving && object_dynamic && !of.moving {
+            if let Some(h) = of.body {
+                scratch.wakes.push((h, true));
             }
         }
-        if object_moving && finger_dynamic && !finger_moving {
-            if let Some(h) = fb {
-                islands.wake_up(bodies, h, false);
+        if of.moving && finger_dynamic && !ff.moving {
+            if let Some(h) = ff.body {
+                scratch.wakes.push((h, false));
             }
         }
 
-        let mm = p.mm_per_unit();
-        let (dt, alpha) = (self.dt, self.alpha);
-        let fbody = fb.and_then(|h| bodies.get(h));
-        let obody = ob.and_then(|h| bodies.get(h));
-        let collider_pose = |body: Option<&RigidBody>, co: &Collider| -> (Pose, Option<Pose>) {
-            match (body, co.position_wrt_parent()) {
-                (Some(b), Some(rel)) => {
-                    let bp = eval_body_pose(b, dt, alpha);
-                    (bp * *rel, Some(bp))
-                }
-                _ => (*co.position(), None),
-            }
-        };
-        let (fpose, fbpose) = collider_pose(fbody, fco);
-        let (opose, obpose) = collider_pose(obody, oco);
-        let centre = fpose.translation;
-        let c_local = v64(opose.inverse_transform_point(centre)) * mm;
+        let mm = self.mm;
+        let centre = ff.pose.translation;
+        let c_local = v64(of.pose.inverse_transform_point(centre)) * mm;
         let touch = oe.outline.touch(c_local);
         let finger = &fe.finger;
         let tip = finger.fingertip;
@@ -825,50 +1460,73 @@ impl PairContext<'_> {
             return Outcome::None;
         }
         let deep = touch.r_a <= DEEP_FRACTION * radius;
-        let u = v64(opose.rotation * vr(touch.direction));
-        let u = u * (1.0 / u.norm());
-        let frame = f(fbpose.unwrap_or(fpose).rotation.angle()) + finger.local_rotation;
-        // Wrapped, so that a new contact's φ = ψ + δ_φ lands in (0, π) whatever turn the
-        // frame angle is written with (a finger pointing down has frame ±π).
-        let psi_raw = wrap_pi(u.angle() - frame);
-        let (mut phi, started) = match self.old.filter(|o| !o.reshear) {
-            Some(old) => {
-                let mut phi = old.phi;
-                if !deep {
-                    let ds = oe.outline.ds(old.s, touch.s);
-                    let r_mid = if old.r_a > 0.0 {
-                        0.5 * (old.r_a + touch.r_a)
-                    } else {
-                        touch.r_a
-                    };
-                    phi -= ds / r_mid;
-                }
-                (phi, false)
-            }
+        // Contact direction in the world, then in the finger frame.
+        let (oc, os) = of.rot;
+        let d = touch.direction;
+        let u = Vec2::new(oc * d.x - os * d.y, os * d.x + oc * d.y);
+        let (fc, fs) = ff.rot;
+        let dir = Vec2::new(fc * u.x + fs * u.y, -fs * u.x + fc * u.y);
+        let continuing = old.filter(|_| !reshear);
+        // One division serves the rolling step (1/r_mid), the shear law
+        // (1/(w r_a)) and the stiffness estimate (1/r_a): see `inv` below.
+        let r_mid = match continuing {
+            Some((_, st)) if st.r_a > 0.0 => 0.5 * (st.r_a + touch.r_a),
+            _ => touch.r_a,
+        };
+        let (mut phi, psi, started) = match continuing {
+            Some((_, st)) => (
+                st.phi,
+                st.psi + turn_angle(st.dir.cross(dir), st.dir.dot(dir)),
+                false,
+            ),
             None => {
-                let init = p
+                let init = self
                     .presets
                     .iter()
                     .find(|q| q.finger == fe.handle && q.object == oe.handle)
                     .map_or(finger.initial_shear, |q| q.delta_phi);
-                (psi_raw + init, self.old.is_none())
+                // In (−π, π], so that a new contact's φ = ψ + δ_φ lands in
+                // (0, π) whatever turn the frame angle is written with.
+                let psi = dir.y.atan2(dir.x);
+                (psi + init, psi, old.is_none())
             }
         };
-        let mut delta_phi = wrap_pi(phi - psi_raw);
-        let psi = phi - delta_phi;
+        // The material angle rolls by −Δs / (r − δ_r) (NOTES section 4), with
+        // r − δ_r at the step's middle. w is evaluated at the φ before the
+        // step's roll: the product below needs it first, and the change is
+        // O(Δθ), absorbed in the next step's value.
+        let w_pre = {
+            let p = phi.clamp(BASE_MARGIN, PI - BASE_MARGIN);
+            p * (PI - p)
+        };
+        let inv = 1.0 / (w_pre * touch.r_a * r_mid);
+        if let (Some((_, st)), false) = (continuing, deep) {
+            phi -= oe.outline.ds(st.s, touch.s) * (inv * w_pre * touch.r_a);
+        }
+        let mut delta_phi = phi - psi;
+        let mut psi = psi;
+        if delta_phi.abs() > PI {
+            delta_phi = wrap_pi(delta_phi);
+            psi = phi - delta_phi;
+        }
         let at_base = phi <= BASE_MARGIN || phi >= PI - BASE_MARGIN;
         let phi_eval = phi.clamp(BASE_MARGIN, PI - BASE_MARGIN);
+        let shear_c = tip.shear_coefficient();
         let mut f_r = tip.radial_force(delta_r);
         let mut f_phi = if deep {
             0.0
         } else {
-            tip.shear_force(delta_r, phi_eval, delta_phi).unwrap_or(0.0)
+            tip.shear_force_with(shear_c, delta_r, phi_eval, delta_phi)
+                .unwrap_or(0.0)
         };
-        let point_w = opose.transform_point(vr(touch.point * (1.0 / mm)));
+        let point_w = of.pose.transform_point(vr(touch.point * self.inv_mm));
         if finger.radial_damping > 0.0 {
-            let v_c = fbody.map_or(Vector::ZERO, |b| b.velocity_at_point(centre));
-            let v_p = obody.map_or(Vector::ZERO, |b| b.velocity_at_point(point_w));
-            // r_a = (p − c)·u, so dr_a/dt = (v_p − v_c)·u and dδ_r/dt = −dr_a/dt [mm/s].
+            let velocity = |h: Option<RigidBodyHandle>, at: Vector| {
+                h.and_then(|h| self.bodies.get(h))
+                    .map_or(Vector::ZERO, |b| b.velocity_at_point(at))
+            };
+            let (v_c, v_p) = (velocity(ff.body, centre), velocity(of.body, point_w));
+            // r_a = (p − c)·u, so dr_a/dt = (v_p − v_c)·u and dδ_r/dt = −dr_a/dt \[mm/s\].
             let rate = -v64(v_p - v_c).dot(u) * mm;
             f_r = (f_r + finger.radial_damping * rate).max(0.0);
         }
@@ -889,46 +1547,48 @@ impl PairContext<'_> {
         }
         // Force on the object [N], then in world units (kg·unit/s²).
         let force_n = u * f_r + u.perp() * f_phi;
-        let force_w = force_n * (1.0 / p.meters_per_unit);
+        let force_w = force_n * self.inv_meters_per_unit;
         let point = v64(point_w);
-        let com_of = |body: Option<&RigidBody>, pose: Option<Pose>| -> Option<Vec2> {
-            let (b, pose) = (body?, pose?);
-            Some(v64(
-                pose.transform_point(b.mass_properties().local_mprops.local_com)
-            ))
+        let has_body = |fr: &Frame| fr.body.is_some() && fr.ty != RigidBodyType::Fixed;
+        let torque = if has_body(of) {
+            (point - of.com).cross(force_w)
+        } else {
+            0.0
         };
-        let o_com = com_of(obody, obpose);
-        let torque = o_com.map_or(0.0, |c| (point - c).cross(force_w));
-        let mut loads = [None, None];
+        // Stiffness of this contact [N/m], and each dynamic body's ω² share:
+        // K (1/m + ρ²/I) with ρ the lever about its centre of mass [m].
+        // ∂F_φ/∂(r_a δ_φ) = c / (w r_a²) ≈ c · inv, r_mid ≈ r_a (an estimate).
+        let k_si = 1000.0 * (2.0 * tip.k_r * PI * delta_r + if deep { 0.0 } else { shear_c * inv });
+        let mpu = self.meters_per_unit;
+        let share = |fr: &Frame| {
+            let rho = point - fr.com;
+            k_si * (fr.inv_m + rho.dot(rho) * mpu * mpu * fr.inv_i)
+        };
+        let mut omega2 = 0.0f64;
         if object_dynamic {
-            if let Some(h) = ob {
-                loads[0] = Some(Load {
-                    body: h,
-                    force: vr(force_w),
-                    torque: r(torque),
-                });
+            if let Some(h) = of.body {
+                omega2 = omega2.max(add_load(scratch, self.stamp, h, force_w, torque, share(of)));
             }
         }
         if finger_dynamic {
-            if let (Some(h), Some(c)) = (fb, com_of(fbody, fbpose)) {
-                loads[1] = Some(Load {
-                    body: h,
-                    force: vr(-force_w),
-                    torque: r((point - c).cross(-force_w)),
-                });
+            if let Some(h) = ff.body {
+                let t = (point - ff.com).cross(-force_w);
+                omega2 = omega2.max(add_load(scratch, self.stamp, h, -force_w, t, share(ff)));
             }
         }
         // Keep the pair awake while its force is still changing.
-        if let Some(old) = self.old {
-            let change = v64(old.report.force) - force_w;
-            if change.norm() > KEEP_AWAKE_FRACTION * force_w.norm() {
-                for h in [ob.filter(|_| object_dynamic), fb.filter(|_| finger_dynamic)]
-                    .into_iter()
-                    .flatten()
+        if let Some((rep, _)) = old {
+            let change = v64(rep.force) - force_w;
+            if change.dot(change) > KEEP_AWAKE_FRACTION * KEEP_AWAKE_FRACTION * force_w.dot(force_w)
+            {
+                for h in [
+                    of.body.filter(|_| object_dynamic),
+                    ff.body.filter(|_| finger_dynamic),
+                ]
+                .into_iter()
+                .flatten()
                 {
-                    if let Some(b) = bodies.get_mut(h) {
-                        b.wake_up(true);
-                    }
+                    scratch.wakes.push((h, true));
                 }
             }
         }
@@ -953,15 +1613,17 @@ impl PairContext<'_> {
                 slipping,
             },
         };
-        Outcome::Touching(
-            ContactState {
-                phi,
-                s: touch.s,
-                r_a: touch.r_a,
-                report,
-                reshear: false,
-            },
-            loads,
-        )
+        let state = ContactDyn {
+            fi,
+            oi,
+            phi,
+            psi,
+            dir,
+            s: touch.s,
+            r_a: touch.r_a,
+            reshear: false,
+            dead: false,
+        };
+        Outcome::Touching(report, state, omega2)
     }
 }

@@ -165,7 +165,7 @@ pub fn build_world(scene: &Scene, options: &SceneOptions) -> Result<SceneWorld, 
         .insert_with_parent(collider, object, &mut world.bodies);
     world.bodies[object].recompute_mass_properties_from_colliders(&world.colliders);
     let mut soft = SoftFingerPipeline::new().with_timing(options.timing);
-    soft.insert_object(object_collider, &world.colliders)?;
+    soft.insert_object(object_collider, &mut world.colliders)?;
     let mut fingers = Vec::with_capacity(scene.contacts.len());
     for c in &scene.contacts {
         let n = c.normal();

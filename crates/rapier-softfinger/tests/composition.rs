@@ -113,7 +113,7 @@ fn rigid_contact_is_off_for_finger_object_pairs_only() {
         ColliderBuilder::ball(0.01).density(1000.0),
     );
     let mut soft = SoftFingerPipeline::new();
-    soft.insert_object(object, &w.colliders).unwrap();
+    soft.insert_object(object, &mut w.colliders).unwrap();
     soft.insert_finger(
         finger,
         SoftFingerBuilder::new(Fingertip::PAPER)
@@ -165,7 +165,7 @@ fn finger_still_collides_rigidly_with_colliders_that_are_not_objects() {
         RigidBodyBuilder::fixed().translation(Vector::new(1.0, 0.0)),
         object_collider(),
     );
-    soft.insert_object(object, &w.colliders).unwrap();
+    soft.insert_object(object, &mut w.colliders).unwrap();
     let (plank_body, plank) = body_with(
         &mut w,
         RigidBodyBuilder::dynamic().translation(Vector::new(0.0, R + 0.03)),
@@ -199,7 +199,7 @@ fn soft_contact_follows_rapiers_active_collision_types() {
             finger_co,
         );
         let mut soft = SoftFingerPipeline::new();
-        soft.insert_object(object, &w.colliders).unwrap();
+        soft.insert_object(object, &mut w.colliders).unwrap();
         soft.insert_finger(finger, paper_finger(), &mut w.colliders)
             .unwrap();
         soft.step_world(&mut w, &(), &());
@@ -256,7 +256,7 @@ fn user_filter_sees_its_own_pairs_only_and_its_decisions_apply() {
     );
     // Registered fingers carrying a plank: their pairs are none of the user's business.
     let mut soft = SoftFingerPipeline::new();
-    soft.insert_object(object, &w.colliders).unwrap();
+    soft.insert_object(object, &mut w.colliders).unwrap();
     let mut fingers = Vec::new();
     for x in [0.3, 0.33] {
         let (_, f) = body_with(
@@ -282,8 +282,9 @@ fn user_filter_sees_its_own_pairs_only_and_its_decisions_apply() {
     assert!(wide(w.bodies[object_body].translation().y) < -0.3);
     assert!(wide(w.bodies[plank_body].translation().y) > 0.1 + wide(R));
     assert!(user.saw(object, ground));
-    // The plugin asked the user about the finger-object pairs (the object is flagged).
-    assert!(fingers.iter().all(|&f| user.saw(f, object)));
+    // The fingers are 0.3 m from the object, never within reach: neither Rapier nor the
+    // plugin asks about those pairs (the next test covers pairs in reach).
+    assert!(fingers.iter().all(|&f| !user.saw(f, object)));
     for &(a, b) in user.seen.lock().unwrap().iter() {
         assert!(a == object || b == object, "asked about {a:?}-{b:?}");
     }
@@ -318,7 +319,7 @@ fn user_filter_rejecting_a_finger_object_pair_prevents_the_soft_contact() {
             ColliderBuilder::ball(R).active_hooks(hooks(flag_finger)),
         );
         let mut soft = SoftFingerPipeline::new();
-        soft.insert_object(object, &w.colliders).unwrap();
+        soft.insert_object(object, &mut w.colliders).unwrap();
         soft.insert_finger(finger, paper_finger(), &mut w.colliders)
             .unwrap();
         let user = if reject {
@@ -374,7 +375,7 @@ fn groups_that_exclude_a_finger_object_pair_mean_no_soft_contact() {
             finger_co,
         );
         let mut soft = SoftFingerPipeline::new();
-        soft.insert_object(object, &w.colliders).unwrap();
+        soft.insert_object(object, &mut w.colliders).unwrap();
         soft.insert_finger(finger, paper_finger(), &mut w.colliders)
             .unwrap();
         for _ in 0..300 {
@@ -406,7 +407,7 @@ fn users_forces_and_torques_survive_every_step_bit_for_bit() {
         ColliderBuilder::ball(R).density(1000.0),
     );
     let mut soft = SoftFingerPipeline::new();
-    soft.insert_object(object, &w.colliders).unwrap();
+    soft.insert_object(object, &mut w.colliders).unwrap();
     soft.insert_finger(
         finger,
         // Contact direction -x (polar angle pi) at psi = pi/2 in the finger frame.
@@ -483,7 +484,7 @@ fn plugin_is_idle_without_contacts() {
     let (mut with, object, fingers, kinematic) = idle_world();
     let (mut without, _, _, _) = idle_world();
     let mut soft = SoftFingerPipeline::new();
-    soft.insert_object(object, &with.colliders).unwrap();
+    soft.insert_object(object, &mut with.colliders).unwrap();
     for f in fingers {
         soft.insert_finger(f, paper_finger(), &mut with.colliders)
             .unwrap();
@@ -517,7 +518,7 @@ fn soft_load_on_a_dynamic_finger_is_the_opposite_of_the_objects() {
         ColliderBuilder::ball(R).density(1000.0),
     );
     let mut soft = SoftFingerPipeline::new();
-    soft.insert_object(object, &w.colliders).unwrap();
+    soft.insert_object(object, &mut w.colliders).unwrap();
     soft.insert_finger(
         finger,
         // Contact direction -x (polar angle pi) at psi = pi/2 in the finger frame.
@@ -544,7 +545,6 @@ fn soft_load_on_a_dynamic_finger_is_the_opposite_of_the_objects() {
         soft.begin_step(
             &w.integration_parameters,
             &mut w.islands,
-            &w.narrow_phase,
             &mut w.bodies,
             &w.colliders,
             &(),

@@ -60,7 +60,7 @@ impl Rig {
             &mut world.bodies,
         );
         let mut soft = SoftFingerPipeline::new();
-        soft.insert_object(object, &world.colliders).unwrap();
+        soft.insert_object(object, &mut world.colliders).unwrap();
         soft.insert_finger(finger_co, finger, &mut world.colliders)
             .unwrap();
         Self {

@@ -41,7 +41,7 @@ impl Grasp {
             &mut world.bodies,
         );
         let mut soft = SoftFingerPipeline::new();
-        soft.insert_object(object_co, &world.colliders).unwrap();
+        soft.insert_object(object_co, &mut world.colliders).unwrap();
         let mut fingers = Vec::new();
         for side in [1.0, -1.0] {
             let b = world.bodies.insert(

@@ -41,7 +41,7 @@ fn slide(finger: SoftFinger) -> Vec<ContactReport> {
         .colliders
         .insert_with_parent(ColliderBuilder::ball(R), fb, &mut w.bodies);
     let mut soft = SoftFingerPipeline::new();
-    soft.insert_object(object, &w.colliders).unwrap();
+    soft.insert_object(object, &mut w.colliders).unwrap();
     soft.insert_finger(fc, finger, &mut w.colliders).unwrap();
     let mut out = Vec::new();
     for k in 0..600 {
@@ -132,7 +132,7 @@ fn released_box(mu: Option<f64>, steps: usize) -> (Vec<f64>, usize) {
     w.bodies[ob].recompute_mass_properties_from_colliders(&w.colliders);
     let mass = wide(w.bodies[ob].mass());
     let mut soft = SoftFingerPipeline::new();
-    soft.insert_object(object, &w.colliders).unwrap();
+    soft.insert_object(object, &mut w.colliders).unwrap();
     for side in [1.0, -1.0] {
         let fb = w.bodies.insert(
             RigidBodyBuilder::fixed().translation(Vector::new(side * (HX + R - 0.0015), 0.0)),
@@ -221,7 +221,7 @@ fn thrown_box(damping: f64) -> (Vec<f64>, Vec<ContactReport>) {
         &mut w.bodies,
     );
     let mut soft = SoftFingerPipeline::new();
-    soft.insert_object(object, &w.colliders).unwrap();
+    soft.insert_object(object, &mut w.colliders).unwrap();
     for side in [1.0, -1.0] {
         let fb = w.bodies.insert(
             RigidBodyBuilder::fixed().translation(Vector::new(side * (HX + R - 0.001), 0.0)),

@@ -42,7 +42,7 @@ fn grasp() -> Grasp {
         &mut world.bodies,
     );
     let mut soft = SoftFingerPipeline::new();
-    soft.insert_object(object, &world.colliders).unwrap();
+    soft.insert_object(object, &mut world.colliders).unwrap();
     let mut fingers = [RigidBodyHandle::invalid(); 2];
     for (i, side) in [1.0, -1.0].into_iter().enumerate() {
         let body = world.bodies.insert(

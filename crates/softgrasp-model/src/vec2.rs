@@ -65,7 +65,7 @@ impl Vec2 {
     /// Euclidean length.
     #[must_use]
     pub fn norm(self) -> f64 {
-        self.x.hypot(self.y)
+        (self.x * self.x + self.y * self.y).sqrt()
     }
 
     /// Polar angle in (−π, π] \[rad\].
