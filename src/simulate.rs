@@ -172,6 +172,17 @@ pub fn release(
     duration: f64,
     dt: f64,
 ) -> Result<ReleaseRun, InputError> {
+    release_with(scene, omega0, duration, &SceneOptions::default().dt(dt))
+}
+
+/// [`release`] in the world built from `options`, whose `dt` is the step.
+pub fn release_with(
+    scene: &Scene,
+    omega0: f64,
+    duration: f64,
+    options: &SceneOptions,
+) -> Result<ReleaseRun, InputError> {
+    let dt = options.dt;
     check_dt(dt)?;
     if !omega0.is_finite() {
         return Err(InputError::new(
@@ -196,8 +207,8 @@ pub fn release(
         ));
     }
     let grasp = scene.grasp();
-    let mut sim = build_world(scene, &SceneOptions::default().dt(dt))
-        .map_err(|e| InputError::new("scene", "", e.to_string()))?;
+    let mut sim =
+        build_world(scene, options).map_err(|e| InputError::new("scene", "", e.to_string()))?;
     sim.world.bodies[sim.object].set_angvel(real(omega0), true);
     let i_si = sim.inertia;
     let mut series = Vec::with_capacity(steps);

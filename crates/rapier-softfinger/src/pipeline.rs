@@ -805,15 +805,31 @@ impl SoftFingerPipeline {
         events: &dyn EventHandler,
     ) {
         let params = world.integration_parameters;
-        let k = self.substeps_for(f(params.dt));
-        if k > 1 {
-            world.integration_parameters = split_params(&params, k);
-            self.collect_kinematic(&world.bodies);
-        }
-        for j in 1..=k {
-            if k > 1 {
-                self.move_kinematic(&mut world.bodies, j, k);
+        let dt = f(params.dt);
+        let mut k = self.substeps_for(dt);
+        if k == 1 {
+            self.begin_step(
+                &params,
+                &mut world.islands,
+                &mut world.bodies,
+                &world.colliders,
+                hooks,
+            );
+            k = self.substeps_for(dt);
+            if k == 1 {
+                world.step_with_events(&SoftFingerHooks::new(self, hooks), events);
+                self.end_step(&mut world.bodies);
+                return;
             }
+            // The contacts turned out too stiff for dt (new, or stiffer than
+            // last step): undo the forces and split the step after all.
+            self.end_step(&mut world.bodies);
+        }
+        world.integration_parameters = split_params(&params, k);
+        self.collect_kinematic(&world.bodies);
+        let mut all_events = std::mem::take(&mut self.events);
+        for j in 1..=k {
+            self.move_kinematic(&mut world.bodies, j, k);
             self.begin_step(
                 &world.integration_parameters,
                 &mut world.islands,
@@ -823,7 +839,9 @@ impl SoftFingerPipeline {
             );
             world.step_with_events(&SoftFingerHooks::new(self, hooks), events);
             self.end_step(&mut world.bodies);
+            all_events.append(&mut self.events);
         }
+        self.events = all_events;
         world.integration_parameters = params;
     }
 
@@ -847,20 +865,32 @@ impl SoftFingerPipeline {
         hooks: &dyn PhysicsHooks,
         events: &dyn EventHandler,
     ) {
-        let k = self.substeps_for(f(integration_parameters.dt));
-        let params = if k > 1 {
-            split_params(integration_parameters, k)
-        } else {
-            *integration_parameters
-        };
-        if k > 1 {
+        let dt = f(integration_parameters.dt);
+        let mut k = self.substeps_for(dt);
+        let mut params = *integration_parameters;
+        if k == 1 {
+            self.begin_step(integration_parameters, islands, bodies, colliders, hooks);
+            k = self.substeps_for(dt);
+            if k > 1 {
+                // Too stiff for dt after all: undo the forces and split the step.
+                self.end_step(bodies);
+            }
+        }
+        let split = k > 1;
+        if split {
+            params = split_params(integration_parameters, k);
             self.collect_kinematic(bodies);
         }
+        let mut all_events = if split {
+            std::mem::take(&mut self.events)
+        } else {
+            Vec::new()
+        };
         for j in 1..=k {
-            if k > 1 {
+            if split {
                 self.move_kinematic(bodies, j, k);
+                self.begin_step(&params, islands, bodies, colliders, hooks);
             }
-            self.begin_step(&params, islands, bodies, colliders, hooks);
             pipeline.step(
                 gravity,
                 &params,
@@ -877,6 +907,12 @@ impl SoftFingerPipeline {
                 events,
             );
             self.end_step(bodies);
+            if split {
+                all_events.append(&mut self.events);
+            }
+        }
+        if split {
+            self.events = all_events;
         }
     }
 

@@ -10,7 +10,7 @@
 use crate::convert::{f, r, vr};
 use crate::error::SoftFingerError;
 use crate::finger::SoftFingerBuilder;
-use crate::pipeline::{ContactTiming, SoftFingerPipeline};
+use crate::pipeline::{ContactTiming, SoftFingerPipeline, Substepping};
 use crate::rapier::prelude::*;
 use softgrasp_model::Scene;
 use softgrasp_model::hard::STANDARD_GRAVITY;
@@ -33,6 +33,8 @@ pub struct SceneOptions {
     pub slip: bool,
     /// Let the object fall asleep when at rest (default off).
     pub can_sleep: bool,
+    /// Step splitting for stiff contacts (default [`Substepping::default`]).
+    pub substepping: Substepping,
 }
 
 impl Default for SceneOptions {
@@ -45,6 +47,7 @@ impl Default for SceneOptions {
             timing: ContactTiming::default(),
             slip: false,
             can_sleep: false,
+            substepping: Substepping::default(),
         }
     }
 }
@@ -77,6 +80,12 @@ impl SceneOptions {
     /// Sets the contact timing.
     pub fn timing(mut self, timing: ContactTiming) -> Self {
         self.timing = timing;
+        self
+    }
+
+    /// Sets the step splitting.
+    pub fn substepping(mut self, substepping: Substepping) -> Self {
+        self.substepping = substepping;
         self
     }
 
@@ -164,7 +173,9 @@ pub fn build_world(scene: &Scene, options: &SceneOptions) -> Result<SceneWorld, 
         .colliders
         .insert_with_parent(collider, object, &mut world.bodies);
     world.bodies[object].recompute_mass_properties_from_colliders(&world.colliders);
-    let mut soft = SoftFingerPipeline::new().with_timing(options.timing);
+    let mut soft = SoftFingerPipeline::new()
+        .with_timing(options.timing)
+        .with_substepping(options.substepping);
     soft.insert_object(object_collider, &mut world.colliders)?;
     let mut fingers = Vec::with_capacity(scene.contacts.len());
     for c in &scene.contacts {
