@@ -25,12 +25,18 @@ use std::time::Instant;
 pub struct GraspFigures {
     /// Number of grasps in the world.
     pub n: usize,
-    /// Wall time per step with soft fingers, per grasp \[µs\].
+    /// Wall time per step with soft fingers, per grasp \[µs\]: the plugin
+    /// with [`PairFilter::CollisionGroups`], so that Rapier does no work for
+    /// finger–box pairs.
     pub soft_us_per_step: f64,
     /// Wall time per step with Rapier's rigid contact, per grasp \[µs\].
     pub rigid_us_per_step: f64,
     /// soft / rigid, median of the per-repetition ratios.
     pub ratio: f64,
+    /// The same with the plugin's default [`PairFilter::Hooks`] \[µs\].
+    pub soft_hooks_us_per_step: f64,
+    /// soft (hooks) / rigid.
+    pub ratio_hooks: f64,
 }
 
 /// The JSON of `softgrasp bench --json` (its field names are public).
@@ -42,6 +48,8 @@ pub struct BenchReport {
     pub sweep_parallel_speedup: f64,
     /// Threads used for the parallel sweep.
     pub threads: usize,
+    /// An atlas grid with its dynamic runs on all threads over one thread.
+    pub atlas_parallel_speedup: f64,
     /// Soft and rigid step times.
     pub grasps: Vec<GraspFigures>,
     /// Time step of the worlds \[s\].
@@ -139,8 +147,8 @@ fn sweep_work(grasps: &[Grasp], thetas: usize) -> f64 {
 #[must_use]
 pub fn sweep_speedup(quick: bool) -> (f64, usize) {
     let threads = std::thread::available_parallelism().map_or(1, usize::from);
-    let grasps = sweep_grasps(if quick { 64 } else { 256 });
-    let thetas = if quick { 4000 } else { 20_000 };
+    let grasps = sweep_grasps(if quick { 128 } else { 256 });
+    let thetas = if quick { 20_000 } else { 40_000 };
     let pool = |n| {
         rayon::ThreadPoolBuilder::new()
             .num_threads(n)
@@ -159,6 +167,41 @@ pub fn sweep_speedup(quick: bool) -> (f64, usize) {
         ratios.push(t1 / tn);
     }
     (median(ratios), threads)
+}
+
+/// Speed-up of an atlas grid (example 1's object, dynamic runs included) on
+/// `threads` threads over one.
+#[must_use]
+pub fn atlas_speedup(quick: bool, threads: usize) -> f64 {
+    use crate::atlas::{AtlasBase, DynamicOptions, grid};
+    let base = AtlasBase::from_scene(&Scene::preset("ex1").expect("preset"), 0.5);
+    let ls: Vec<f64> = (0..if quick { 8 } else { 12 })
+        .map(|k| -55.0 + 10.0 * f64::from(k))
+        .collect();
+    let hs: Vec<f64> = (0..6).map(|k| 20.0 + 8.0 * f64::from(k)).collect();
+    let dynamic = DynamicOptions {
+        omega0: 1.0,
+        duration: 0.05,
+        dt: 1e-4,
+        lock_translation: true,
+    };
+    let pool = |n| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .expect("thread pool")
+    };
+    let (one, all) = (pool(1), pool(threads));
+    let mut ratios = Vec::new();
+    for _ in 0..5 {
+        let t0 = Instant::now();
+        black_box(one.install(|| grid(&base, &ls, &hs, Some(&dynamic))));
+        let t1 = t0.elapsed().as_secs_f64();
+        let t0 = Instant::now();
+        black_box(all.install(|| grid(&base, &ls, &hs, Some(&dynamic))));
+        ratios.push(t1 / t0.elapsed().as_secs_f64());
+    }
+    median(ratios)
 }
 
 /// A world of `n` grasps; with `soft`, the discs are soft fingers.
@@ -262,36 +305,43 @@ impl GraspWorld {
 /// Soft and rigid step times for `n` grasps.
 #[must_use]
 pub fn grasp_figures(n: usize, dt: f64, quick: bool) -> GraspFigures {
-    let mut soft = GraspWorld::new(n, true, dt);
-    let mut rigid = GraspWorld::new(n, false, dt);
+    let mut soft = GraspWorld::with_filter(n, WorldKind::SoftGroups, dt);
+    let mut hooks = GraspWorld::with_filter(n, WorldKind::SoftHooks, dt);
+    let mut rigid = GraspWorld::with_filter(n, WorldKind::Rigid, dt);
     for _ in 0..20 {
         soft.step();
+        hooks.step();
         rigid.step();
     }
-    // Enough steps per repetition for ~10 ms (rigid ~0.6 µs per grasp).
-    let steps = (20_000 / n.max(1)).clamp(5, 2000);
-    let reps = if quick { 5 } else { 9 };
-    let (mut ts, mut tr, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+    // Enough steps per repetition for ~10 ms (rigid ~0.5 µs per grasp).
+    let steps = (40_000 / n.max(1)).clamp(10, 4000);
+    let reps = if quick { 7 } else { 11 };
+    let time = |w: &mut GraspWorld| {
+        let t0 = Instant::now();
+        for _ in 0..steps {
+            w.step();
+        }
+        t0.elapsed().as_secs_f64() * 1e6 / (steps * n) as f64
+    };
+    let (mut ts, mut th, mut tr, mut ratios, mut ratios_h) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for _ in 0..reps {
-        let t0 = Instant::now();
-        for _ in 0..steps {
-            soft.step();
-        }
-        let a = t0.elapsed().as_secs_f64() * 1e6 / (steps * n) as f64;
-        let t0 = Instant::now();
-        for _ in 0..steps {
-            rigid.step();
-        }
-        let b = t0.elapsed().as_secs_f64() * 1e6 / (steps * n) as f64;
+        let a = time(&mut soft);
+        let h = time(&mut hooks);
+        let b = time(&mut rigid);
         ts.push(a);
+        th.push(h);
         tr.push(b);
         ratios.push(a / b);
+        ratios_h.push(h / b);
     }
     GraspFigures {
         n,
         soft_us_per_step: median(ts),
         rigid_us_per_step: median(tr),
         ratio: median(ratios),
+        soft_hooks_us_per_step: median(th),
+        ratio_hooks: median(ratios_h),
     }
 }
 
@@ -306,12 +356,14 @@ pub fn run(quick: bool) -> BenchReport {
         if quick { 5 } else { 9 },
     );
     let (speedup, threads) = sweep_speedup(quick);
+    let atlas = atlas_speedup(quick, threads);
     let sizes: &[usize] = &[1, 10, 100, 1000];
     let grasps = sizes.iter().map(|&n| grasp_figures(n, dt, quick)).collect();
     BenchReport {
         moment_ns_per_eval: moment,
         sweep_parallel_speedup: speedup,
         threads,
+        atlas_parallel_speedup: atlas,
         grasps,
         dt_s: dt,
         machine: machine(),
@@ -322,13 +374,23 @@ pub fn run(quick: bool) -> BenchReport {
 #[must_use]
 pub fn text(rep: &BenchReport) -> String {
     let mut o = format!(
-        "machine: {}\nM(theta), two contacts: {:.1} ns per evaluation\nparallel sweep: {:.2}x on {} threads\n\ngrasps  soft [us/step/grasp]  rigid [us/step/grasp]  soft/rigid   (dt = {} s)\n",
-        rep.machine, rep.moment_ns_per_eval, rep.sweep_parallel_speedup, rep.threads, rep.dt_s
+        "machine: {}\nM(theta), two contacts: {:.1} ns per evaluation\nparallel sweep: {:.2}x on {} threads; atlas grid {:.2}x\n\ngrasps  soft, groups [us/step/grasp]  soft, hooks  rigid  groups/rigid  hooks/rigid   (dt = {} s)\n",
+        rep.machine,
+        rep.moment_ns_per_eval,
+        rep.sweep_parallel_speedup,
+        rep.threads,
+        rep.atlas_parallel_speedup,
+        rep.dt_s
     );
     for g in &rep.grasps {
         o.push_str(&format!(
-            "{:>6}  {:>20.3}  {:>21.3}  {:>10.3}\n",
-            g.n, g.soft_us_per_step, g.rigid_us_per_step, g.ratio
+            "{:>6}  {:>27.3}  {:>11.3}  {:>5.3}  {:>12.3}  {:>11.3}\n",
+            g.n,
+            g.soft_us_per_step,
+            g.soft_hooks_us_per_step,
+            g.rigid_us_per_step,
+            g.ratio,
+            g.ratio_hooks
         ));
     }
     o

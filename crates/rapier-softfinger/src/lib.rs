@@ -71,9 +71,30 @@
 //! # Step size
 //!
 //! The soft contact is stiff: the paper's example 1 rings at about 37 Hz
-//! (ω ≈ 234 rad/s). An explicit force step needs ω dt well below 1; the
-//! accuracy table in the `softgrasp` README lists torque and period errors
-//! against dt.
+//! (ω ≈ 234 rad/s), and an explicit force step diverges once ω dt nears 2.
+//! [`SoftFingerPipeline::step`] and [`SoftFingerPipeline::step_world`]
+//! therefore split a step into k Rapier steps of dt/k when the contacts'
+//! stiffness estimate ([`SoftFingerPipeline::omega_max`]) gives ω dt above
+//! [`Substepping::max_omega_dt`] (0.5 by default). The user's solver substeps
+//! are spread over the k parts, position-based kinematic bodies reach their
+//! targets in equal parts, and events of all parts are reported. At small dt
+//! nothing changes (k = 1). The `softgrasp` README has the accuracy table
+//! against dt, from 1e-5 s to 1/60 s.
+//!
+//! # Pairs in reach, and how rigid contact is turned off
+//!
+//! Finger–object pairs are found with a neighbour list. It holds the pairs whose
+//! bounding circles come within a skin of half the largest fingertip radius.
+//! The list is rebuilt on a uniform grid whenever a finger or an object has
+//! moved by more than half the skin. Each step, every listed pair is
+//! evaluated at the poses the step starts from.
+//!
+//! Rapier's own rigid contact is turned off for those pairs by
+//! [`PairFilter::Hooks`] (the default). The plugin's [`SoftFingerHooks`]
+//! returns `None` for finger–object pairs and passes every other pair to
+//! the user's hooks, or to Rapier's default. [`PairFilter::CollisionGroups`]
+//! keeps the pairs out of Rapier altogether, with a collision-group bit: it is
+//! faster, but exact only under the conditions its docs state.
 //!
 //! # Features
 //!
@@ -107,14 +128,15 @@ pub mod scene;
 pub use error::SoftFingerError;
 pub use finger::{SoftFinger, SoftFingerBuilder};
 pub use hooks::SoftFingerHooks;
-pub use pipeline::{ContactTiming, SoftFingerPipeline};
+pub use pipeline::{ContactTiming, PairFilter, SoftFingerPipeline, Substepping};
 pub use report::{ContactEvent, ContactFlags, ContactReport, Feature};
 pub use softgrasp_model::Fingertip;
 
 /// The types a user of the plugin needs.
 pub mod prelude {
     pub use crate::{
-        ContactEvent, ContactFlags, ContactReport, ContactTiming, Feature, Fingertip, SoftFinger,
-        SoftFingerBuilder, SoftFingerError, SoftFingerHooks, SoftFingerPipeline,
+        ContactEvent, ContactFlags, ContactReport, ContactTiming, Feature, Fingertip, PairFilter,
+        SoftFinger, SoftFingerBuilder, SoftFingerError, SoftFingerHooks, SoftFingerPipeline,
+        Substepping,
     };
 }
