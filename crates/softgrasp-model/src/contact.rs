@@ -306,6 +306,8 @@ impl ValidRange {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SoftContact {
     setup: ContactSetup,
+    /// r − δ_r(0) \[mm\]: r_a(0), the preloaded distance centre → contact.
+    r_a0: f64,
     /// r − δ_r(0) + h \[mm\]: normal offset of the finger centre.
     d0: f64,
     /// β of (17) \[rad\].
@@ -314,9 +316,13 @@ pub struct SoftContact {
     big_l: f64,
     /// a = √((L − h)/(L + h)) of (49).
     a: f64,
+    /// L² − h² = r_a(0) (d0 + h) + l² \[mm²\], without cancellation.
+    l2_minus_h2: f64,
     /// h / √(L² − h²) of (35), (37).
     kappa: f64,
-    /// (x₀ + a)/(x₀ − a), x₀ = tan(β/2): e^{f(0)} up to sign, (36).
+    /// 2L / (L + h), the constant of `rho`.
+    c_rho: f64,
+    /// 1 / ρ(0), ρ = (x − a)/(x + a) at θ = 0: e^{f(0)} up to sign, (36).
     g0: f64,
     /// (2/3) k_φ π r³ \[N·mm\].
     shear_c: f64,
@@ -324,34 +330,76 @@ pub struct SoftContact {
 
 impl SoftContact {
     /// Precomputes a contact; checks the setup first.
+    ///
+    /// Lengths that differ by many orders of magnitude are handled without
+    /// cancellation: L − h, r_a(θ) and the logarithm of (36) are computed
+    /// from r − δ_r(0) and r_a directly, never as differences of nearly
+    /// equal numbers.
     pub fn new(setup: ContactSetup) -> Result<Self, InputError> {
         setup.validate()?;
         let r = setup.fingertip.radius;
         let h = setup.h;
-        let d0 = r - setup.delta_r0 + h;
+        let r_a0 = r - setup.delta_r0;
+        let d0 = r_a0 + h;
         let beta = setup.l.atan2(d0);
         let big_l = d0.hypot(setup.l);
-        if big_l <= h {
+        // L² − h² = (d0 − h)(d0 + h) + l², and d0 − h = r_a(0) exactly.
+        let l2_minus_h2 = r_a0 * (d0 + h) + setup.l * setup.l;
+        if !(l2_minus_h2 > 0.0 && l2_minus_h2.is_finite() && big_l.is_finite()) {
             return Err(InputError::new(
                 "h",
                 show(h),
-                format!("the geometry needs L > h, but L = {} mm", show(big_l)),
+                format!(
+                    "the geometry needs L > h, but L = {} mm (L² − h² = {} mm² in f64)",
+                    show(big_l),
+                    show(l2_minus_h2)
+                ),
             ));
         }
-        let root = ((big_l - h) * (big_l + h)).sqrt();
-        let a = ((big_l - h) / (big_l + h)).sqrt();
-        let x0 = setup.l / (big_l + d0);
-        let g0 = (x0 + a) / (x0 - a);
-        Ok(Self {
+        let root = l2_minus_h2.sqrt();
+        let a = root / (big_l + h);
+        let mut c = Self {
             setup,
+            r_a0,
             d0,
             beta,
             big_l,
             a,
+            l2_minus_h2,
             kappa: h / root,
-            g0,
+            c_rho: 2.0 * big_l / (big_l + h),
+            g0: 1.0,
             shear_c: setup.fingertip.shear_coefficient(),
-        })
+        };
+        c.g0 = 1.0 / c.rho(r_a0, setup.l, big_l + d0);
+        Ok(c)
+    }
+
+    /// r_a(θ) = L cos(β − θ) − h (28), given sin θ and cos θ, as
+    /// r_a(0) cos θ − h (1 − cos θ) + l sin θ: no cancellation of L cos(β − θ)
+    /// against h when r_a ≪ h.
+    #[inline]
+    fn r_a(&self, sin_t: f64, cos_t: f64) -> f64 {
+        let one_minus_cos = if cos_t > 0.0 {
+            sin_t * sin_t / (1.0 + cos_t)
+        } else {
+            1.0 - cos_t
+        };
+        self.r_a0 * cos_t - self.setup.h * one_minus_cos + self.setup.l * sin_t
+    }
+
+    /// ρ = (x − a)/(x + a) of (36), x = tan((β − θ)/2) = lever / D, from
+    /// x² − a² = −2 r_a L / (D (L + h)): whichever of x ∓ a does not cancel
+    /// is computed, the other follows. Negative where r_a > 0.
+    #[inline]
+    fn rho(&self, r_a: f64, lever: f64, big_d: f64) -> f64 {
+        if lever >= 0.0 {
+            let p = lever + self.a * big_d;
+            -self.c_rho * r_a * big_d / (p * p)
+        } else {
+            let m = lever - self.a * big_d;
+            -(m * m) / (self.c_rho * r_a * big_d)
+        }
     }
 
     /// The setup this contact was made from.
@@ -406,9 +454,8 @@ impl SoftContact {
     pub fn state_sc(&self, theta: f64, sin_t: f64, cos_t: f64) -> ContactState {
         let st = &self.setup;
         // L cos(β − θ) and L sin(β − θ), from L cos β = d0 and L sin β = l.
-        let lcos = self.d0 * cos_t + st.l * sin_t;
         let lever = st.l * cos_t - self.d0 * sin_t;
-        let r_a = lcos - st.h; // (28)
+        let r_a = self.r_a(sin_t, cos_t); // (28)
         let delta_r = st.fingertip.radius - r_a; // (29)
         if r_a <= 0.0 {
             return ContactState {
@@ -425,11 +472,9 @@ impl SoftContact {
         }
         // tan((β − θ)/2) = x = sin u / (1 + cos u) = lever / (L + L cos u),
         // u = β − θ, with cos u > h/L > 0 here; and
-        // f(0) − f(θ) = ln |g0 (x − a)/(x + a)| of (36), one division.
-        let big_d = self.big_l + lcos;
-        let df = (self.g0 * (lever - self.a * big_d) / (lever + self.a * big_d))
-            .abs()
-            .ln();
+        // f(0) − f(θ) = ln |g0 ρ(θ)| of (36), ρ = (x − a)/(x + a).
+        let big_d = self.big_l + r_a + st.h;
+        let df = (self.g0 * self.rho(r_a, lever, big_d)).ln();
         let increment = self.kappa * df; // Δδ_φ(θ), (37)
         let delta_phi = st.delta_phi0 + increment; // (30)
         let phi = st.phi0 + theta + increment; // (30), (35)
@@ -476,9 +521,8 @@ impl SoftContact {
     #[inline]
     pub fn moment_terms(&self, theta: f64, sin_t: f64, cos_t: f64) -> Option<(f64, f64)> {
         let st = &self.setup;
-        let lcos = self.d0 * cos_t + st.l * sin_t;
         let lever = st.l * cos_t - self.d0 * sin_t;
-        let r_a = lcos - st.h;
+        let r_a = self.r_a(sin_t, cos_t);
         if r_a <= 0.0 {
             return None;
         }
@@ -486,11 +530,8 @@ impl SoftContact {
         if delta_r <= 0.0 {
             return Some((0.0, 0.0));
         }
-        let big_d = self.big_l + lcos;
-        let increment = self.kappa
-            * (self.g0 * (lever - self.a * big_d) / (lever + self.a * big_d))
-                .abs()
-                .ln();
+        let big_d = self.big_l + r_a + st.h;
+        let increment = self.kappa * (self.g0 * self.rho(r_a, lever, big_d)).ln();
         let phi = st.phi0 + theta + increment;
         let f_phi = st
             .fingertip
@@ -571,7 +612,8 @@ impl SoftContact {
     }
 
     /// dF_φ/dθ \[N/rad\] by (52): (2/3) k_φ π r³ / (r_a φ (π − φ))² × (51)'s
-    /// braced factor. Where touching (0 when separated).
+    /// braced factor. Where touching (0 when separated), and `None` where
+    /// it overflows `f64` (φ within rounding of 0 or π).
     #[must_use]
     pub fn dshear_dtheta(&self, state: &ContactState) -> Option<f64> {
         match state.regime {
@@ -579,7 +621,8 @@ impl SoftContact {
             Regime::Touching => {
                 let phi = state.phi?;
                 let w = state.r_a * phi * (PI - phi);
-                Some(self.shear_c / (w * w) * self.theorem2_lhs(state)?)
+                let d = self.shear_c / (w * w) * self.theorem2_lhs(state)?;
+                d.is_finite().then_some(d)
             }
             _ => None,
         }
@@ -598,16 +641,19 @@ impl SoftContact {
             bound,
             contact,
         };
-        // (40): h/L < cos(β − θ) < (r + h)/L.
-        let u_l = (h / self.big_l).acos();
-        let q = (r + h) / self.big_l;
-        let mut range = if q >= 1.0 {
+        // (40): h/L < cos(β − θ) < (r + h)/L. u_l = acos(h/L) and
+        // u_u = acos((r + h)/L) as angles of right triangles, from
+        // L² − h² and L² − (r + h)² = l² − δ_r(0) (r + h + d0) without
+        // cancellation.
+        let u_l = self.l2_minus_h2.sqrt().atan2(h);
+        let l2_minus_rh2 = st.l * st.l - st.delta_r0 * (r + h + self.d0);
+        let mut range = if l2_minus_rh2 <= 0.0 {
             ValidRange {
                 lo: end(self.beta - u_l, Bound::CentreOnFace),
                 hi: end(self.beta + u_l, Bound::CentreOnFace),
             }
         } else {
-            let u_u = q.acos();
+            let u_u = l2_minus_rh2.sqrt().atan2(r + h);
             if self.beta >= 0.0 {
                 ValidRange {
                     lo: end(self.beta - u_l, Bound::CentreOnFace),

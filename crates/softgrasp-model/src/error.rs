@@ -21,24 +21,27 @@ pub struct InputError {
 }
 
 impl InputError {
-    /// A new error for `field` with `value` and what is `allowed`.
+    /// A new error for `field` with `value` and what is `allowed`. Control
+    /// characters (a newline in a JSON key or a file name) are escaped, so
+    /// that the message stays one line.
     #[must_use]
     pub fn new(field: impl Into<String>, value: impl ToString, allowed: impl Into<String>) -> Self {
         Self {
-            field: field.into(),
-            value: value.to_string(),
-            allowed: allowed.into(),
+            field: printable(field.into()),
+            value: printable(value.to_string()),
+            allowed: printable(allowed.into()),
         }
     }
 
     /// The one-line message.
     #[must_use]
     pub fn line(&self) -> String {
-        match (self.field.is_empty(), self.value.is_empty()) {
+        let line = match (self.field.is_empty(), self.value.is_empty()) {
             (true, _) => self.allowed.clone(),
             (false, true) => format!("{}: {}", self.field, self.allowed),
             (false, false) => format!("{} = {}: {}", self.field, self.value, self.allowed),
-        }
+        };
+        printable(line)
     }
 
     /// The same error with its field placed under `prefix`
@@ -56,6 +59,24 @@ impl InputError {
             format!("{prefix}.{}", self.field)
         };
         self
+    }
+}
+
+/// `s` with its control characters escaped (`\n` for a newline), so that
+/// it prints on one line.
+fn printable(s: String) -> String {
+    if s.chars().any(char::is_control) {
+        s.chars()
+            .map(|c| {
+                if c.is_control() {
+                    c.escape_default().to_string()
+                } else {
+                    c.to_string()
+                }
+            })
+            .collect()
+    } else {
+        s
     }
 }
 
@@ -104,5 +125,12 @@ mod tests {
             e.to_string(),
             "contacts[1].phi0_deg = 190: must be in (0, 180)"
         );
+    }
+
+    #[test]
+    fn escapes_control_characters_to_stay_on_one_line() {
+        let e = InputError::new("a\nb", "x\ry", "z\u{7}").within("contacts[0]");
+        assert_eq!(e.to_string(), "contacts[0].a\\nb = x\\ry: z\\u{7}");
+        assert!(e.to_string().starts_with(&e.field));
     }
 }

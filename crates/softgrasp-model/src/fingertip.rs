@@ -107,7 +107,9 @@ impl Fingertip {
     ///
     /// with φ and δ_φ in rad and δ_r in mm. A lost contact (δ_r ≤ 0) gives 0.
     /// Outside its domain (φ ∉ (0, π) or δ_r ≥ r) the law is singular and
-    /// the reason is returned instead of a number.
+    /// the reason is returned instead of a number; so it is where the value
+    /// overflows `f64` (φ or r − δ_r within rounding of 0), with the nearer
+    /// of the two singularities as the reason.
     #[inline]
     pub fn shear_force(&self, delta_r: f64, phi: f64, delta_phi: f64) -> Result<f64, ForceDomain> {
         self.shear_force_with(self.shear_coefficient(), delta_r, phi, delta_phi)
@@ -134,7 +136,14 @@ impl Fingertip {
         if phi <= 0.0 || phi >= PI {
             return Err(ForceDomain::BaseReached);
         }
-        Ok(coefficient * delta_phi / (phi * (PI - phi) * r_a))
+        let f = coefficient * delta_phi / (phi * (PI - phi) * r_a);
+        if f.is_finite() {
+            Ok(f)
+        } else if phi.min(PI - phi) / PI <= r_a / self.radius {
+            Err(ForceDomain::BaseReached)
+        } else {
+            Err(ForceDomain::CentreInside)
+        }
     }
 
     /// Both components of (13)–(14) at the state (δ_r \[mm\], φ \[rad\], δ_φ \[rad\]).

@@ -63,12 +63,22 @@ impl StiffnessFit {
 fn line_fit(xy: &[(f64, f64)], what: &str) -> Result<LineFit, InputError> {
     let sxx: f64 = xy.iter().map(|(x, _)| x * x).sum();
     let sxy: f64 = xy.iter().map(|(x, y)| x * y).sum();
-    if sxx.is_nan() || sxx <= 0.0 || !sxx.is_finite() {
+    if sxx == 0.0 {
         return Err(InputError::new(
             what,
             "",
             "the samples carry no information: every regressor is zero",
         ));
+    }
+    let overflow = || {
+        InputError::new(
+            what,
+            "",
+            "the fit overflows f64: the samples' deformations or forces are too large",
+        )
+    };
+    if !(sxx.is_finite() && sxy.is_finite()) {
+        return Err(overflow());
     }
     let k = sxy / sxx;
     let n = xy.len() as f64;
@@ -82,15 +92,21 @@ fn line_fit(xy: &[(f64, f64)], what: &str) -> Result<LineFit, InputError> {
     } else {
         0.0
     };
-    Ok(LineFit {
+    let fit = LineFit {
         k,
         rms: (ss_res / n).sqrt(),
         r2,
-    })
+    };
+    if fit.k.is_finite() && fit.rms.is_finite() && fit.r2.is_finite() {
+        Ok(fit)
+    } else {
+        Err(overflow())
+    }
 }
 
 /// Fits k_r and k_φ to `samples` for a fingertip of radius `radius` \[mm\].
-/// Each sample must have 0 < δ_r < r and 0 < φ < π; errors name the sample.
+/// Each sample must have 0 < δ_r < r, 0 < φ < π and −π < δ_φ < π; errors
+/// name the sample. A fit whose sums overflow `f64` is an error too.
 pub fn fit_stiffness(samples: &[Sample], radius: f64) -> Result<StiffnessFit, InputError> {
     positive("radius", radius)?;
     if samples.is_empty() {
@@ -132,6 +148,13 @@ pub fn fit_stiffness(samples: &[Sample], radius: f64) -> Result<StiffnessFit, In
                 at("phi"),
                 show(s.phi.to_degrees()),
                 "must be in (0, 180) deg",
+            ));
+        }
+        if s.delta_phi.abs() >= PI {
+            return Err(InputError::new(
+                at("delta_phi"),
+                show(s.delta_phi.to_degrees()),
+                "must be in (-180, 180) deg",
             ));
         }
         radial.push((PI * s.delta_r * s.delta_r, s.f_r));

@@ -169,13 +169,15 @@ impl Grasp {
     }
 
     /// Period of small oscillations, 2π √(I / K) \[s\], for an inertia I
-    /// \[kg·mm²\] about the COM. `None` unless K > 0.
+    /// \[kg·mm²\] about the COM. `None` unless K > 0 (and the period is
+    /// finite).
     ///
     /// Units: I/K is in kg·mm²/(N·mm) = 10⁻³ s².
     #[must_use]
     pub fn small_oscillation_period(&self, inertia: f64) -> Option<f64> {
         let k = self.stiffness()?;
-        (k > 0.0 && inertia > 0.0).then(|| std::f64::consts::TAU * (1e-3 * inertia / k).sqrt())
+        let t = std::f64::consts::TAU * (1e-3 * inertia / k).sqrt();
+        (k > 0.0 && inertia > 0.0 && t.is_finite()).then_some(t)
     }
 
     /// Potential energy V(θ) = −∫₀^θ M(θ′) dθ′ \[N·mm\], by 8-point

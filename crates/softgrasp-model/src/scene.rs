@@ -18,14 +18,14 @@
 //! | field | meaning | allowed |
 //! |---|---|---|
 //! | `name` | label for reports | optional string |
-//! | `finger` | fingertip `{radius, k_r, k_phi}` \[mm, N/mm², N/mm²\] | each > 0; optional if every contact has its own |
-//! | `object.mass` | m \[kg\] | > 0 |
-//! | `object.height` | extent along y \[mm\]; top and bottom faces at ±height/2 | > 0; required without `polygon` |
-//! | `object.width` | extent along x \[mm\] | > 0; must equal the sum of the h of the faces at 0° and 180° |
-//! | `object.polygon` | CCW vertices `[\[x, y\], …]` \[mm\] relative to the COM, replacing the rectangle | strictly convex, COM inside |
-//! | `object.inertia` | about the COM \[kg·mm²\] | > 0; default: uniform density over the shape |
-//! | `contacts[i].l` | offset along the face tangent t = k × n \[mm\] | inside the face |
-//! | `contacts[i].h` | distance of the face from the COM \[mm\] | > 0, and the face's actual distance |
+//! | `finger` | fingertip `{radius, k_r, k_phi}` \[mm, N/mm², N/mm²\] | radius in [1e-6, 1e6], k_r and k_phi in (0, 1e9]; optional if every contact has its own |
+//! | `object.mass` | m \[kg\] | in (0, 1e9] |
+//! | `object.height` | extent along y \[mm\]; top and bottom faces at ±height/2 | in (0, 2e6]; required without `polygon` |
+//! | `object.width` | extent along x \[mm\] | in (0, 2e6]; must equal the sum of the h of the faces at 0° and 180° |
+//! | `object.polygon` | CCW vertices `[\[x, y\], …]` \[mm\] relative to the COM, replacing the rectangle | strictly convex, COM inside, each coordinate in [−1e6, 1e6] |
+//! | `object.inertia` | about the COM \[kg·mm²\] | in (0, 1e21]; default: uniform density over the shape |
+//! | `contacts[i].l` | offset along the face tangent t = k × n \[mm\] | inside the face, in [−1e6, 1e6] |
+//! | `contacts[i].h` | distance of the face from the COM \[mm\] | in (0, 1e6], and the face's actual distance |
 //! | `contacts[i].phi0_deg` | φ(0) \[deg\] | in (0, 180) |
 //! | `contacts[i].delta_r0` | δ_r(0) \[mm\] | in [0, r) |
 //! | `contacts[i].delta_phi0_deg` | δ_φ(0) \[deg\] | in (−180, 180) |
@@ -37,6 +37,11 @@
 //! at the h of the contacts on them (if only one of them carries contacts
 //! and `width` is absent, the rectangle is symmetric about the COM), its top
 //! and bottom at ±height/2. Unknown fields are errors.
+//!
+//! The bounds ([`MIN_RADIUS`], [`MAX_LENGTH`], [`MAX_STIFFNESS`],
+//! [`MAX_MASS`], [`MAX_INERTIA`]) keep every product the model forms (r³ k_φ, L² F_r,
+//! m × area, …) inside `f64`: a scene within them gives finite numbers
+//! everywhere.
 
 use crate::contact::ContactSetup;
 use crate::error::{InputError, finite, positive, show};
@@ -137,6 +142,63 @@ pub const PRESETS: [(&str, &str); 3] = [
     ("ex3", include_str!("../scenes/ex3.json")),
 ];
 
+/// The largest length a scene may give \[mm\] (1 km): radius, h, |l|, a
+/// polygon coordinate; height and width may reach twice this.
+pub const MAX_LENGTH: f64 = 1e6;
+/// The smallest fingertip radius \[mm\] (1 nm). With it, L² − h² ≥
+/// (r − δ_r(0))² stays a normal `f64`, so L > h holds in `f64` for every
+/// scene as it does for real numbers.
+pub const MIN_RADIUS: f64 = 1e-6;
+/// The largest k_r or k_φ \[N/mm²\].
+pub const MAX_STIFFNESS: f64 = 1e9;
+/// The largest mass \[kg\].
+pub const MAX_MASS: f64 = 1e9;
+/// The largest moment of inertia \[kg·mm²\].
+pub const MAX_INERTIA: f64 = 1e21;
+
+/// `Ok(x)` if `x` is finite and in (0, max].
+fn positive_at_most(field: &str, x: f64, max: f64, unit: &str) -> Result<f64, InputError> {
+    positive(field, x)?;
+    if x <= max {
+        Ok(x)
+    } else {
+        Err(InputError::new(
+            field,
+            show(x),
+            format!("must be in (0, {max:e}] {unit}"),
+        ))
+    }
+}
+
+/// `Ok(x)` if `x` is finite and |x| <= max.
+fn finite_at_most(field: &str, x: f64, max: f64, unit: &str) -> Result<f64, InputError> {
+    finite(field, x)?;
+    if x.abs() <= max {
+        Ok(x)
+    } else {
+        Err(InputError::new(
+            field,
+            show(x),
+            format!("must be in [-{max:e}, {max:e}] {unit}"),
+        ))
+    }
+}
+
+/// A scene's fingertip: valid, and within the bounds.
+fn check_fingertip(f: &Fingertip) -> Result<(), InputError> {
+    f.validate()?;
+    if !(MIN_RADIUS..=MAX_LENGTH).contains(&f.radius) {
+        return Err(InputError::new(
+            "radius",
+            show(f.radius),
+            format!("must be in [{MIN_RADIUS:e}, {MAX_LENGTH:e}] mm"),
+        ));
+    }
+    positive_at_most("k_r", f.k_r, MAX_STIFFNESS, "N/mm^2")?;
+    positive_at_most("k_phi", f.k_phi, MAX_STIFFNESS, "N/mm^2")?;
+    Ok(())
+}
+
 /// Relative tolerance for "equal" lengths typed in a file (a width against
 /// two h, a contact's h against its edge).
 const LENGTH_TOL: f64 = 1e-9;
@@ -200,10 +262,10 @@ impl Scene {
     /// Validates a parsed scene file.
     pub fn from_spec(spec: SceneFile) -> Result<Self, InputError> {
         if let Some(f) = &spec.finger {
-            f.validate().map_err(|e| e.within("finger"))?;
+            check_fingertip(f).map_err(|e| e.within("finger"))?;
         }
         let obj = &spec.object;
-        positive("object.mass", obj.mass)?;
+        positive_at_most("object.mass", obj.mass, MAX_MASS, "kg")?;
         if spec.contacts.is_empty() {
             return Err(InputError::new(
                 "contacts",
@@ -228,7 +290,7 @@ impl Scene {
             Some(v) => polygon(obj, v, &typed_deg, &mut setups)?,
         };
         let inertia = match obj.inertia {
-            Some(i) => positive("object.inertia", i)?,
+            Some(i) => positive_at_most("object.inertia", i, MAX_INERTIA, "kg*mm^2")?,
             None => uniform_inertia(&polygon, obj.mass),
         };
         let grasp = Grasp::new(&setups)?;
@@ -265,6 +327,12 @@ fn json_error(e: serde_path_to_error::Error<serde_json::Error>) -> InputError {
                     "",
                     format!("must be a finite number; this one is out of range ({line})"),
                 )
+            } else if at_field && msg == "expected value" {
+                InputError::new(
+                    path,
+                    "",
+                    format!("not a JSON value ({line}); NaN and Infinity are not JSON numbers"),
+                )
             } else if at_field && msg == "trailing characters" {
                 InputError::new(path, "", format!("has more elements than allowed ({line})"))
             } else {
@@ -281,7 +349,15 @@ fn json_error(e: serde_path_to_error::Error<serde_json::Error>) -> InputError {
                 };
                 InputError::new(field, "", "missing: this field is required")
             } else if msg.starts_with("unknown field") {
-                InputError::new(path, "", format!("{msg} ({line})"))
+                // An empty or blank key leaves the path without its last name.
+                let field = if path.trim().is_empty() || path == "." {
+                    format!("{:?}", path.trim_start_matches('.'))
+                } else if path.ends_with('.') {
+                    format!("{path}\"\"")
+                } else {
+                    path
+                };
+                InputError::new(field, "", format!("{msg} ({line})"))
             } else {
                 let field = if path == "." {
                     "scene".to_string()
@@ -297,7 +373,7 @@ fn json_error(e: serde_path_to_error::Error<serde_json::Error>) -> InputError {
 fn contact_setup(spec: &SceneFile, i: usize, c: &ContactSpec) -> Result<ContactSetup, InputError> {
     let fingertip = match (&c.finger, &spec.finger) {
         (Some(f), _) => {
-            f.validate().map_err(|e| e.within("finger"))?;
+            check_fingertip(f).map_err(|e| e.within("finger"))?;
             *f
         }
         (None, Some(f)) => *f,
@@ -309,8 +385,8 @@ fn contact_setup(spec: &SceneFile, i: usize, c: &ContactSpec) -> Result<ContactS
             ));
         }
     };
-    finite("l", c.l)?;
-    positive("h", c.h)?;
+    finite_at_most("l", c.l, MAX_LENGTH, "mm")?;
+    positive_at_most("h", c.h, MAX_LENGTH, "mm")?;
     finite("phi0_deg", c.phi0_deg)?;
     if !(c.phi0_deg > 0.0 && c.phi0_deg < 180.0) {
         return Err(InputError::new(
@@ -389,7 +465,7 @@ fn rectangle(
     setups: &mut [ContactSetup],
 ) -> Result<(Vec<Vec2>, Vec<usize>), InputError> {
     let height = match obj.height {
-        Some(h) => positive("object.height", h)?,
+        Some(h) => positive_at_most("object.height", h, 2.0 * MAX_LENGTH, "mm")?,
         None => {
             return Err(InputError::new(
                 "object.height",
@@ -399,7 +475,7 @@ fn rectangle(
         }
     };
     if let Some(w) = obj.width {
-        positive("object.width", w)?;
+        positive_at_most("object.width", w, 2.0 * MAX_LENGTH, "mm")?;
     }
     // Face index k: outward normal at 90k degrees; 0 right, 1 top, 2 left, 3 bottom.
     let mut faces = Vec::with_capacity(setups.len());
@@ -544,8 +620,8 @@ fn polygon(
     }
     let mut v = Vec::with_capacity(n);
     for (i, p) in raw.iter().enumerate() {
-        finite(&format!("object.polygon[{i}][0]"), p[0])?;
-        finite(&format!("object.polygon[{i}][1]"), p[1])?;
+        finite_at_most(&format!("object.polygon[{i}][0]"), p[0], MAX_LENGTH, "mm")?;
+        finite_at_most(&format!("object.polygon[{i}][1]"), p[1], MAX_LENGTH, "mm")?;
         v.push(Vec2::new(p[0], p[1]));
     }
     let scale = v.iter().map(|p| p.norm()).fold(0.0, f64::max).max(1e-300);
@@ -605,7 +681,7 @@ fn polygon(
         (lo.min(p.y), hi.max(p.y))
     });
     if let Some(h) = obj.height {
-        positive("object.height", h)?;
+        positive_at_most("object.height", h, 2.0 * MAX_LENGTH, "mm")?;
         if !same_length(h, ymax - ymin) {
             return Err(InputError::new(
                 "object.height",
@@ -615,7 +691,7 @@ fn polygon(
         }
     }
     if let Some(w) = obj.width {
-        positive("object.width", w)?;
+        positive_at_most("object.width", w, 2.0 * MAX_LENGTH, "mm")?;
         if !same_length(w, xmax - xmin) {
             return Err(InputError::new(
                 "object.width",

@@ -143,6 +143,8 @@ pub fn theorem2_condition(contact: &SoftContact, range: &ValidRange) -> Verdict<
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MomentStabilityEvidence {
     /// The largest M(θ)/θ over the sampled range \[N·mm/rad\]; (5) needs < 0.
+    /// +∞ where M is undefined at a sample, −∞ when the range holds no
+    /// θ ≠ 0 (a grasp without preload); the verdict fails in both cases.
     pub max_m_over_theta: f64,
     /// Where it is attained \[rad\].
     pub at_theta: f64,
@@ -166,8 +168,9 @@ pub fn moment_stability(grasp: &Grasp) -> Verdict<MomentStabilityEvidence> {
             at = t;
         }
     }
+    // A range that holds no θ ≠ 0 (worst still −∞) does not show (5).
     Verdict::from_bool(
-        worst < 0.0,
+        worst < 0.0 && worst > f64::NEG_INFINITY,
         MomentStabilityEvidence {
             max_m_over_theta: worst,
             at_theta: at,
