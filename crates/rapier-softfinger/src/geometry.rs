@@ -198,7 +198,13 @@ impl Outline {
                 let t = self.tangents[k];
                 Vec2::new(-t.y, t.x)
             }
-            Feature::Vertex(_) => (point - c) * (1.0 / dist),
+            Feature::Vertex(_) if dist > 0.0 => (point - c) * (1.0 / dist),
+            // The centre is the vertex itself, outside the polygon only by the
+            // rounding of an edge distance: push out along that edge's normal.
+            Feature::Vertex(_) => {
+                let t = self.tangents[best_edge];
+                Vec2::new(-t.y, t.x)
+            }
         };
         Touch {
             feature,

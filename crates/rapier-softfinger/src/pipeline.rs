@@ -303,6 +303,24 @@ impl Default for SoftFingerPipeline {
     }
 }
 
+/// `atan2` of the plugin's own math: `libm`'s with `enhanced-determinism` (the
+/// same bits on every platform, as Rapier's math then is), the platform's
+/// otherwise.
+fn atan2(y: f64, x: f64) -> f64 {
+    #[cfg(feature = "enhanced-determinism")]
+    return libm::atan2(y, x);
+    #[cfg(not(feature = "enhanced-determinism"))]
+    return y.atan2(x);
+}
+
+/// (sin x, cos x), from `libm` with `enhanced-determinism` (see [`atan2`]).
+fn sin_cos(x: f64) -> (f64, f64) {
+    #[cfg(feature = "enhanced-determinism")]
+    return libm::sincos(x);
+    #[cfg(not(feature = "enhanced-determinism"))]
+    return x.sin_cos();
+}
+
 /// The angle between two unit vectors with cross product `s` and dot product
 /// `c`: asin s by its series when the turn is small (|s| < 1e-2, c > 0: error
 /// below 1e-19, no division), else `atan2`.
@@ -311,7 +329,7 @@ fn turn_angle(s: f64, c: f64) -> f64 {
         let s2 = s * s;
         s * (1.0 + s2 * (1.0 / 6.0 + s2 * (3.0 / 40.0 + s2 * (5.0 / 112.0))))
     } else {
-        s.atan2(c)
+        atan2(s, c)
     }
 }
 
@@ -324,7 +342,7 @@ fn cos_sin(x: f64) -> (f64, f64) {
             x * (1.0 - x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 / 5040.0))),
         )
     } else {
-        let (s, c) = x.sin_cos();
+        let (s, c) = sin_cos(x);
         (c, s)
     }
 }
@@ -585,7 +603,7 @@ impl SoftFingerPipeline {
                 co.set_collision_groups(user_groups.with_memberships(bit))
             }
         }
-        let (s, c) = finger.local_rotation.sin_cos();
+        let (s, c) = sin_cos(finger.local_rotation);
         let at = self
             .fingers
             .partition_point(|e| key(e.handle) < key(collider));
@@ -824,6 +842,9 @@ impl SoftFingerPipeline {
             // The contacts turned out too stiff for dt (new, or stiffer than
             // last step): undo the forces and split the step after all.
             self.end_step(&mut world.bodies);
+        } else {
+            // No part of this step has run: the events held are the last step's.
+            self.events.clear();
         }
         world.integration_parameters = split_params(&params, k);
         self.collect_kinematic(&world.bodies);
@@ -842,7 +863,20 @@ impl SoftFingerPipeline {
             all_events.append(&mut self.events);
         }
         self.events = all_events;
+        self.flag_started();
         world.integration_parameters = params;
+    }
+
+    /// After a split step: a contact that began in any part of it is flagged
+    /// `started` (the parts after its first see it as going on).
+    fn flag_started(&mut self) {
+        for j in 0..self.events.len() {
+            if let ContactEvent::Started { finger, object } = self.events[j] {
+                if let Some(i) = self.contact_index(finger, object) {
+                    self.reports[i].flags.started = true;
+                }
+            }
+        }
     }
 
     /// One step, in place of [`PhysicsPipeline::step`] (same arguments, the
@@ -875,6 +909,9 @@ impl SoftFingerPipeline {
                 // Too stiff for dt after all: undo the forces and split the step.
                 self.end_step(bodies);
             }
+        } else {
+            // No part of this step has run: the events held are the last step's.
+            self.events.clear();
         }
         let split = k > 1;
         if split {
@@ -913,6 +950,7 @@ impl SoftFingerPipeline {
         }
         if split {
             self.events = all_events;
+            self.flag_started();
         }
     }
 
@@ -1523,7 +1561,7 @@ impl EvalContext<'_> {
                     .map_or(finger.initial_shear, |q| q.delta_phi);
                 // In (−π, π], so that a new contact's φ = ψ + δ_φ lands in
                 // (0, π) whatever turn the frame angle is written with.
-                let psi = dir.y.atan2(dir.x);
+                let psi = atan2(dir.y, dir.x);
                 (psi + init, psi, old.is_none())
             }
         };
