@@ -207,6 +207,9 @@ struct Frame {
     types: ActiveCollisionTypes,
     /// The user asked for contact-pair filtering on the collider.
     flagged: bool,
+    /// The body is counting towards sleep (its velocity is below Rapier's
+    /// thresholds).
+    sleep_clock: bool,
 }
 
 impl Default for Frame {
@@ -224,6 +227,7 @@ impl Default for Frame {
             solver_groups: InteractionGroups::all(),
             types: ActiveCollisionTypes::default(),
             flagged: false,
+            sleep_clock: false,
         }
     }
 }
@@ -1225,11 +1229,8 @@ fn gather(
         };
         let handle = co.parent();
         let body = handle.and_then(|p| bodies.get(p));
-        let unit = |q: Rotation| {
-            let (c, s) = (f(q.re), f(q.im));
-            let n = (c * c + s * s).sqrt();
-            (c / n, s / n)
-        };
+        // Rapier keeps rotations unit to the precision of its `Real`.
+        let unit = |q: Rotation| (f(q.re), f(q.im));
         let flagged = co
             .active_hooks()
             .contains(ActiveHooks::FILTER_CONTACT_PAIRS);
@@ -1264,6 +1265,7 @@ fn gather(
         };
         if let (Some(b), false) = (body, ty == RigidBodyType::Fixed) {
             fr.moving = moving(b);
+            fr.sleep_clock = b.activation().time_since_can_sleep > 0.0;
             let mp = b.mass_properties();
             fr.com = match (alpha == 0.0, bpose) {
                 (false, Some(bp)) => v64(bp.transform_point(mp.local_mprops.local_com)),
@@ -1617,9 +1619,10 @@ impl EvalContext<'_> {
             let change = v64(rep.force) - force_w;
             if change.dot(change) > KEEP_AWAKE_FRACTION * KEEP_AWAKE_FRACTION * force_w.dot(force_w)
             {
+                // Only bodies whose sleep clock runs need it reset.
                 for h in [
-                    of.body.filter(|_| object_dynamic),
-                    ff.body.filter(|_| finger_dynamic),
+                    of.body.filter(|_| object_dynamic && of.sleep_clock),
+                    ff.body.filter(|_| finger_dynamic && ff.sleep_clock),
                 ]
                 .into_iter()
                 .flatten()
