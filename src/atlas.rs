@@ -479,7 +479,8 @@ pub struct AtlasArgs {
     #[arg(
         long = "h-mm",
         value_name = "START:STOP:STEP",
-        default_value = "10:60:5"
+        default_value = "10:60:5",
+        allow_hyphen_values = true
     )]
     pub h_mm: String,
     /// Contact heights l START:STOP:STEP \[mm\] (default: 21 heights from r above the bottom to r below the top).
@@ -501,10 +502,20 @@ pub struct AtlasArgs {
     )]
     pub omega0: f64,
     /// Simulated time of each dynamic check \[s\].
-    #[arg(long, value_name = "S", default_value_t = 0.2)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 0.2,
+        allow_hyphen_values = true
+    )]
     pub duration: f64,
     /// Time step of the dynamic checks \[s\].
-    #[arg(long, value_name = "S", default_value_t = 1e-4)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 1e-4,
+        allow_hyphen_values = true
+    )]
     pub dt: f64,
     /// Lock the object's translation in the dynamic check (the paper's
     /// rotation-only setting); by default it is free under gravity.

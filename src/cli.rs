@@ -134,14 +134,14 @@ pub enum Command {
             long,
             value_name = "S",
             default_value_t = 1e-4,
-            allow_negative_numbers = true
+            allow_hyphen_values = true
         )]
         dt: f64,
         /// release: initial angular velocity \[rad/s\].
         #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true)]
         omega0: Option<f64>,
         /// release: simulated time \[s\].
-        #[arg(long, value_name = "S", allow_negative_numbers = true)]
+        #[arg(long, value_name = "S", allow_hyphen_values = true)]
         duration: Option<f64>,
         /// release: also write the series t,theta_deg,omega,torque_sim,M_model to this CSV.
         #[arg(long, value_name = "FILE.csv")]
@@ -177,7 +177,7 @@ pub enum Command {
             long,
             value_name = "MM",
             default_value_t = 10.0,
-            allow_negative_numbers = true
+            allow_hyphen_values = true
         )]
         radius: f64,
         /// text or json.
@@ -428,11 +428,17 @@ pub fn execute(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
             radius,
             format,
         } => {
-            let samples = read_samples(data)?;
+            let (samples, lines) = read_samples_with_lines(data)?;
             let fit = fit_stiffness(&samples, *radius).map_err(|e| {
                 if e.field == "radius" {
                     InputError {
                         field: "--radius".into(),
+                        ..e
+                    }
+                } else if let Some(line) = sample_line(&e.field, &lines) {
+                    // data[i] is the i-th sample; say where it is in the file.
+                    InputError {
+                        allowed: format!("{} (--data line {line})", e.allowed),
                         ..e
                     }
                 } else {
@@ -466,8 +472,24 @@ pub fn execute(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
 /// The columns of a fit data file.
 pub const FIT_COLUMNS: [&str; 5] = ["delta_r", "phi_deg", "delta_phi_deg", "F_r", "F_phi"];
 
+/// The file line of the sample that a fit error's field `data[i]...` names.
+fn sample_line(field: &str, lines: &[usize]) -> Option<usize> {
+    let i: usize = field
+        .strip_prefix("data[")?
+        .split(']')
+        .next()?
+        .parse()
+        .ok()?;
+    lines.get(i).copied()
+}
+
 /// Reads the samples of `softgrasp fit --data`.
 pub fn read_samples(path: &Path) -> Result<Vec<Sample>, InputError> {
+    read_samples_with_lines(path).map(|(s, _)| s)
+}
+
+/// [`read_samples`], with the file line (from 1) of each sample.
+pub fn read_samples_with_lines(path: &Path) -> Result<(Vec<Sample>, Vec<usize>), InputError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| InputError::new("--data", path.display(), format!("cannot be read: {e}")))?;
     let mut lines = text
@@ -496,6 +518,7 @@ pub fn read_samples(path: &Path) -> Result<Vec<Sample>, InputError> {
         })?;
     }
     let mut samples = Vec::new();
+    let mut at = Vec::new();
     for (lineno, line) in lines {
         let cells: Vec<&str> = line.split(',').map(str::trim).collect();
         let mut v = [0.0; 5];
@@ -520,6 +543,7 @@ pub fn read_samples(path: &Path) -> Result<Vec<Sample>, InputError> {
             f_r: v[3],
             f_phi: v[4],
         });
+        at.push(lineno + 1);
     }
-    Ok(samples)
+    Ok((samples, at))
 }

@@ -738,10 +738,15 @@ pub struct DemoArgs {
     #[arg(long = "l-mm", value_name = "MM", default_value_t = -30.0, allow_hyphen_values = true)]
     pub l_mm: f64,
     /// Grip force of each jaw's motor \[N\].
-    #[arg(long, value_name = "N", default_value_t = 5.0)]
+    #[arg(
+        long,
+        value_name = "N",
+        default_value_t = 5.0,
+        allow_hyphen_values = true
+    )]
     pub grip: f64,
     /// Friction coefficient of the fingertips.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     pub mu: f64,
     /// Torque impulse on the box after the lift \[N*m*s\].
     #[arg(
@@ -752,10 +757,20 @@ pub struct DemoArgs {
     )]
     pub impulse: f64,
     /// Time step \[s\] (the soft contact rings at ~40 Hz).
-    #[arg(long, value_name = "S", default_value_t = 2.5e-4)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 2.5e-4,
+        allow_hyphen_values = true
+    )]
     pub dt: f64,
     /// Time observed after the impulse \[s\].
-    #[arg(long, value_name = "S", default_value_t = 0.6)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 0.6,
+        allow_hyphen_values = true
+    )]
     pub t_after: f64,
 }
 

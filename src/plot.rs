@@ -852,7 +852,12 @@ pub struct PlotArgs {
     #[arg(long, value_name = "FACTOR", allow_hyphen_values = true)]
     pub scale_m_h: Option<f64>,
     /// moments: time step of the plugin's quasi-static sweep \[s\].
-    #[arg(long, value_name = "S", default_value_t = 1e-4)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 1e-4,
+        allow_hyphen_values = true
+    )]
     pub dt: f64,
 }
 

@@ -13,6 +13,13 @@ use softgrasp_model::{Grasp, InputError, Scene};
 /// errs by ~1e-9 relative over the paper's ranges.
 pub const SWEEP_INCREMENT_DEG: f64 = 0.002;
 
+/// The largest |θ| a quasi-static sweep visits \[deg\]: half a turn, 90 000
+/// increments from θ = 0.
+pub const MAX_SWEEP_DEG: f64 = 180.0;
+
+/// The largest |ω₀| of a release \[rad/s\] (as for `atlas --omega0`).
+pub const MAX_OMEGA0: f64 = 100.0;
+
 #[allow(clippy::unnecessary_cast)]
 fn real(x: f64) -> Real {
     x as Real
@@ -73,6 +80,18 @@ pub fn quasi_static_sweep(
     dt: f64,
 ) -> Result<Vec<SweepPoint>, InputError> {
     check_dt(dt)?;
+    if let Some(t) = thetas_deg
+        .iter()
+        .find(|t| !(t.is_finite() && t.abs() <= MAX_SWEEP_DEG))
+    {
+        return Err(InputError::new(
+            "--theta-deg",
+            softgrasp_model::error::show(*t),
+            format!(
+                "every theta of a simulated sweep must be in [-{MAX_SWEEP_DEG}, {MAX_SWEEP_DEG}] deg (the object is turned there in {SWEEP_INCREMENT_DEG} deg increments)"
+            ),
+        ));
+    }
     let grasp = scene.grasp();
     let mut order: Vec<usize> = (0..thetas_deg.len()).collect();
     order.sort_by(|&a, &b| thetas_deg[a].total_cmp(&thetas_deg[b]));
@@ -184,11 +203,11 @@ pub fn release_with(
 ) -> Result<ReleaseRun, InputError> {
     let dt = options.dt;
     check_dt(dt)?;
-    if !omega0.is_finite() {
+    if !(omega0.is_finite() && omega0.abs() <= MAX_OMEGA0) {
         return Err(InputError::new(
             "--omega0",
             softgrasp_model::error::show(omega0),
-            "must be a finite number [rad/s]",
+            format!("must be a finite number in [-{MAX_OMEGA0}, {MAX_OMEGA0}] rad/s"),
         ));
     }
     if !(duration.is_finite() && duration > 0.0) {

@@ -6,7 +6,8 @@ use softgrasp_model::error::show;
 /// The most rows a sweep may ask for.
 pub const MAX_ROWS: usize = 100_000;
 
-/// An inclusive range of θ \[deg\] with a positive step.
+/// An inclusive range of θ \[deg\] (or of a length \[mm\], for options
+/// whose name ends in `-mm`) with a positive step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ThetaRange {
     /// First θ \[deg\].
@@ -21,9 +22,17 @@ impl ThetaRange {
     /// Parses `START:STOP:STEP` (degrees) for the option `flag`.
     pub fn parse(flag: &str, text: &str) -> Result<Self, InputError> {
         let bad = |why: &str| InputError::new(flag, text, why.to_string());
+        // The same grid serves --theta-deg and the atlas' --h-mm, --l-mm.
+        let unit = if flag.ends_with("-mm") {
+            "mm"
+        } else {
+            "degrees"
+        };
         let parts: Vec<&str> = text.split(':').collect();
         if parts.len() != 3 {
-            return Err(bad("must be START:STOP:STEP in degrees, e.g. -2:2:0.1"));
+            return Err(bad(&format!(
+                "must be START:STOP:STEP in {unit}, e.g. -2:2:0.1"
+            )));
         }
         let mut v = [0.0; 3];
         for (k, p) in parts.iter().enumerate() {
@@ -34,7 +43,7 @@ impl ThetaRange {
                 .filter(|x| x.is_finite())
                 .ok_or_else(|| {
                     bad(&format!(
-                        "'{}' is not a finite number; the form is START:STOP:STEP in degrees",
+                        "'{}' is not a finite number; the form is START:STOP:STEP in {unit}",
                         p.trim()
                     ))
                 })?;
@@ -49,10 +58,14 @@ impl ThetaRange {
         let r = ThetaRange { start, stop, step };
         let n = r.count_f64();
         if n > MAX_ROWS as f64 {
-            return Err(bad(&format!(
-                "asks for {} rows; at most {MAX_ROWS} are allowed",
-                show(n.floor())
-            )));
+            return Err(bad(&if n.is_finite() {
+                format!(
+                    "asks for {} rows; at most {MAX_ROWS} are allowed",
+                    show(n.floor())
+                )
+            } else {
+                format!("asks for more than {MAX_ROWS} rows")
+            }));
         }
         Ok(r)
     }

@@ -372,6 +372,25 @@ impl SoftContact {
             shear_c: setup.fingertip.shear_coefficient(),
         };
         c.g0 = 1.0 / c.rho(r_a0, setup.l, big_l + d0);
+        // The preload must be a number: F_φ(0) overflows f64 when φ(0) is
+        // within rounding of 0 or π.
+        let s = c.state(0.0);
+        let preload_finite =
+            s.f_phi.is_some_and(|f| (h * f).is_finite()) && (s.lever * s.f_r).is_finite();
+        if !c.shear_c.is_finite() {
+            return Err(InputError::new(
+                "fingertip.radius",
+                show(r),
+                "(2/3) k_phi π r³ of the shear law (14) overflows f64",
+            ));
+        }
+        if !preload_finite {
+            return Err(InputError::new(
+                "phi0",
+                show(setup.phi0),
+                "the shear force (14) at theta = 0 overflows f64: phi(0) is too close to 0 or π",
+            ));
+        }
         Ok(c)
     }
 
@@ -517,7 +536,8 @@ impl SoftContact {
 
     /// This contact's terms of M_r (26) and M_φ (27) at θ [N·mm], given sin θ
     /// and cos θ: the arithmetic of [`Self::state_sc`] without the rest of
-    /// the state. `None` where F_φ is undefined (centre inside, base reached).
+    /// the state. `None` where F_φ is undefined (centre inside, base reached)
+    /// or a term overflows `f64`.
     #[inline]
     pub fn moment_terms(&self, theta: f64, sin_t: f64, cos_t: f64) -> Option<(f64, f64)> {
         let st = &self.setup;
@@ -537,7 +557,8 @@ impl SoftContact {
             .fingertip
             .shear_force_with(self.shear_c, delta_r, phi, st.delta_phi0 + increment)
             .ok()?;
-        Some((lever * st.fingertip.radial_force(delta_r), -st.h * f_phi))
+        let terms = (lever * st.fingertip.radial_force(delta_r), -st.h * f_phi);
+        (terms.0.is_finite() && terms.1.is_finite()).then_some(terms)
     }
 
     /// The contact forces at θ = 0 (the preload), in the contact frame.

@@ -107,7 +107,8 @@ impl Grasp {
         }
     }
 
-    /// M_r, M_φ and M at θ \[rad\], when every contact's force is defined.
+    /// M_r, M_φ and M at θ \[rad\], when every contact's force is defined
+    /// (and the sums are finite).
     #[must_use]
     pub fn moments(&self, theta: f64) -> Option<Moments> {
         let (s, c) = theta.sin_cos();
@@ -122,11 +123,11 @@ impl Grasp {
             m.m_phi += phi;
         }
         m.m = m.m_r + m.m_phi;
-        Some(m)
+        m.m.is_finite().then_some(m)
     }
 
     /// The moments at θ = 0. Always defined: a validated contact starts with
-    /// 0 < r_a(0) < r and 0 < φ(0) < π.
+    /// 0 < r_a(0) < r and 0 < φ(0) < π, and with finite preload forces.
     #[must_use]
     pub fn moments_at_zero(&self) -> Moments {
         let mut m = Moments {
@@ -158,7 +159,7 @@ impl Grasp {
             let st = k.state(theta);
             d += k.dmoment_r_dtheta(theta) - k.setup().h * k.dshear_dtheta(&st)?;
         }
-        Some(d)
+        d.is_finite().then_some(d)
     }
 
     /// The linear rotational stiffness K = −dM/dθ at θ = 0 \[N·mm/rad\].
@@ -291,7 +292,7 @@ fn moments_of(contacts: &[SoftContact], states: &[ContactState]) -> Option<Momen
         m.m_phi -= k.setup().h * st.f_phi?;
     }
     m.m = m.m_r + m.m_phi;
-    Some(m)
+    (m.m.is_finite() && m.m_r.is_finite() && m.m_phi.is_finite()).then_some(m)
 }
 
 /// The root in \[0, h\] of the cubic Hermite interpolant through (0, y0, d0)

@@ -26,7 +26,7 @@
 //! | `object.inertia` | about the COM \[kg·mm²\] | in (0, 1e21]; default: uniform density over the shape |
 //! | `contacts[i].l` | offset along the face tangent t = k × n \[mm\] | inside the face, in [−1e6, 1e6] |
 //! | `contacts[i].h` | distance of the face from the COM \[mm\] | in (0, 1e6], and the face's actual distance |
-//! | `contacts[i].phi0_deg` | φ(0) \[deg\] | in (0, 180) |
+//! | `contacts[i].phi0_deg` | φ(0) \[deg\] | in (0, 180), at least 1e-9 from either end |
 //! | `contacts[i].delta_r0` | δ_r(0) \[mm\] | in [0, r) |
 //! | `contacts[i].delta_phi0_deg` | δ_φ(0) \[deg\] | in (−180, 180) |
 //! | `contacts[i].face_deg` | direction of the face's outward normal at θ = 0 \[deg\] | default 0 for the first contact, 180 for the second; required for more |
@@ -149,6 +149,9 @@ pub const MAX_LENGTH: f64 = 1e6;
 /// (r − δ_r(0))² stays a normal `f64`, so L > h holds in `f64` for every
 /// scene as it does for real numbers.
 pub const MIN_RADIUS: f64 = 1e-6;
+/// How close φ(0) may come to 0 or 180° \[deg\]: within the other bounds
+/// the preload's shear force (14) stays below ~1e50 N.
+pub const MIN_PHI0_DEG: f64 = 1e-9;
 /// The largest k_r or k_φ \[N/mm²\].
 pub const MAX_STIFFNESS: f64 = 1e9;
 /// The largest mass \[kg\].
@@ -393,6 +396,13 @@ fn contact_setup(spec: &SceneFile, i: usize, c: &ContactSpec) -> Result<ContactS
             "phi0_deg",
             show(c.phi0_deg),
             "must be in (0, 180)",
+        ));
+    }
+    if c.phi0_deg.min(180.0 - c.phi0_deg) < MIN_PHI0_DEG {
+        return Err(InputError::new(
+            "phi0_deg",
+            show(c.phi0_deg),
+            "must be at least 1e-9 deg from 0 and 180, where the shear law (14) is singular",
         ));
     }
     finite("delta_r0", c.delta_r0)?;

@@ -126,10 +126,21 @@ impl WorldContact {
             .map_err(|d| WorldError::Domain { theta, domain: d })?;
         let t = n.perp();
         let force = -(n * forces.f_r) - t * forces.f_phi;
+        let torque = point.cross(force);
+        if !(torque.is_finite() && force.is_finite()) {
+            // F_φ is finite but its torque overflows: φ within rounding of
+            // the base, or r_a of 0.
+            let domain = if phi.min(PI - phi) / PI <= r_a / self.fingertip.radius {
+                ForceDomain::BaseReached
+            } else {
+                ForceDomain::CentreInside
+            };
+            return Err(WorldError::Domain { theta, domain });
+        }
         Ok(WorldContactState {
             point,
             force,
-            torque: point.cross(force),
+            torque,
             torque_r: point.cross(-(n * forces.f_r)),
             torque_phi: point.cross(-(t * forces.f_phi)),
             r_a,

@@ -1,6 +1,6 @@
 //! Checks the bad input that only the API can give: a contact geometry with
 //! L ≤ h (unreachable from a scene file, whose bounds keep L² − h² a normal
-//! f64), and numbers beyond the scene bounds, which give `None` or an error
+//! f64), and numbers beyond the scene bounds, which give an error or `None`
 //! but never NaN or infinity.
 
 use softgrasp_model::{ContactSetup, Fingertip, Grasp, SoftContact};
@@ -48,22 +48,29 @@ fn a_preload_within_rounding_of_h_still_gives_l_above_h() {
 }
 
 #[test]
-fn beyond_the_scene_bounds_the_api_gives_none_not_infinity() {
-    // r³ k_φ overflows: the shear law reports its singularity instead.
+fn beyond_the_scene_bounds_the_api_gives_an_error_or_none_not_infinity() {
+    // r³ k_φ overflows: the fingertip is named.
     let tip = Fingertip {
         radius: 1e122,
         k_r: 1.0,
         k_phi: 1.0,
     };
     let setup = ContactSetup::new(tip, 0.0, 1.0, PI / 3.0, 1e121, 0.1);
-    let g = Grasp::new(&[setup]).unwrap();
-    let s = g.state(0.0);
-    assert_eq!(s.contacts[0].f_phi, None);
-    assert_eq!(g.moment(0.0), None);
-    assert_eq!(g.moment_derivative(0.0), None);
-    // φ(0) a subnormal: F_φ overflows at θ = 0.
+    let e = Grasp::new(&[setup]).unwrap_err();
+    assert_eq!(e.field, "contacts[0].fingertip.radius", "{e}");
+    // φ(0) a subnormal: F_φ overflows at θ = 0, so there is no preload.
     let setup = ContactSetup::new(Fingertip::PAPER, 50.0, 50.0, 5e-324, 2.0, 0.1);
-    let g = Grasp::new(&[setup]).unwrap();
-    assert_eq!(g.state(0.0).contacts[0].f_phi, None);
-    assert_eq!(g.stiffness(), None);
+    let e = Grasp::new(&[setup]).unwrap_err();
+    assert_eq!(e.field, "contacts[0].phi0");
+    assert!(e.to_string().contains("overflows"), "{e}");
+    // The force law itself: an overflow is its singularity, not infinity.
+    let t = Fingertip::PAPER;
+    assert_eq!(
+        t.shear_force(1.0, 1e-320, 1.0),
+        Err(softgrasp_model::ForceDomain::BaseReached)
+    );
+    assert_eq!(
+        t.shear_force(1.0, PI - 1e-16, 1e300),
+        Err(softgrasp_model::ForceDomain::BaseReached)
+    );
 }

@@ -21,7 +21,7 @@ fn corpus() -> Vec<PathBuf> {
 #[test]
 fn every_corpus_input_keeps_the_invariants() {
     let files = corpus();
-    assert!(files.len() >= 13, "the corpus holds {} files", files.len());
+    assert!(files.len() >= 14, "the corpus holds {} files", files.len());
     let mut failures = Vec::new();
     for p in &files {
         let bytes = std::fs::read(p).expect("a corpus file");
@@ -80,10 +80,25 @@ fn the_bugs_found_by_fuzzing_stay_fixed() {
             assert!(d.abs() <= 1e-15, "{file}: delta_phi(0) off by {d}");
         }
     }
-    // φ(0) within rounding of 0: the shear force overflows, and the model
-    // says the law is singular instead of giving infinity.
-    let s = Scene::from_json(&read("bug-11-moment-derivative-inf-phi0-near-0.json")).unwrap();
-    assert_eq!(s.grasp().moment_derivative(0.0), None);
+    // φ(0) within rounding of 0: the shear force (or its torque) overflows;
+    // a scene keeps φ(0) at least 1e-9 deg from the base.
+    for (file, field) in [
+        (
+            "bug-10-world-torque-inf-subnormal-phi0.json",
+            "contacts[1].phi0_deg",
+        ),
+        (
+            "bug-11-moment-derivative-inf-phi0-near-0.json",
+            "contacts[1].phi0_deg",
+        ),
+        (
+            "bug-14-world-torque-overflow-phi0-near-0.json",
+            "contacts[0].phi0_deg",
+        ),
+    ] {
+        let e = Scene::from_json(&read(file)).unwrap_err();
+        assert_eq!(e.field, field, "{file}: {e}");
+    }
     // A radius that overflows r³ is outside the scene bounds.
     let e = Scene::from_json(&read("bug-12-f-phi-inf-huge-radius.json")).unwrap_err();
     assert_eq!(e.field, "finger.radius");
