@@ -13,9 +13,13 @@ use softgrasp_model::world::wrap_pi;
 use softgrasp_model::{InputError, Vec2};
 use std::f64::consts::PI;
 
-/// Margin \[rad\] inside (0, π) at which the shear law is evaluated once the
-/// material angle φ reaches the fingertip's base.
-pub const BASE_MARGIN: f64 = 1e-3;
+/// Margin \[rad\] (5°) inside (0, π) at which the shear law is evaluated once
+/// the material angle φ reaches the fingertip's base, where (14) is singular.
+/// Within it, 1/(φ (π − φ)) is held at its value 5° from the base (9.3 times
+/// its value at the apex): a contact pushed past the base then stays as stiff
+/// as the law is 5° before it, instead of growing ~800 times stiffer and
+/// launching the body in one step.
+pub const BASE_MARGIN: f64 = 5.0 * PI / 180.0;
 
 /// Fraction of the radius below which r_a counts as deep penetration: the
 /// shear law (14), singular at r_a = 0, is then not applied.

@@ -491,8 +491,8 @@ fn fixed_finger_on_a_turning_object_advances_phi_by_one_plus_h_over_r_a() {
 #[test]
 fn reaching_the_fingertip_base_is_flagged_and_finite() {
     // Slide a finger (no turning) along the face until phi passes pi: phi grows by dx / r_a
-    // from pi/2, so 14.1 mm at r_a = 9 mm take it to pi. Past the base the shear law is
-    // evaluated just inside it; every number stays finite.
+    // from pi/2, so 14.1 mm at r_a = 9 mm take it to pi. Within BASE_MARGIN of the base
+    // the shear law is evaluated at the margin; every number stays finite.
     for sign in [1.0, -1.0] {
         let finger = facing_down(FRAC_PI_2).build();
         let mut rig = Rig::new(resting(), above_top(0.0, 1.0, 0.0), finger);
@@ -503,7 +503,8 @@ fn reaching_the_fingertip_base_is_flagged_and_finite() {
                 .drive(above_top(real(sign * 4e-5 * k as f64), 1.0, 0.0))
                 .unwrap();
             assert_report_finite(&c);
-            let past = c.phi <= 1e-3 || c.phi >= PI - 1e-3;
+            let margin = rapier_softfinger::pipeline::BASE_MARGIN;
+            let past = c.phi <= margin || c.phi >= PI - margin;
             assert_eq!(c.flags.at_base, past, "{c:?}");
             flagged += past as usize;
         }
