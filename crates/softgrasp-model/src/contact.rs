@@ -395,16 +395,12 @@ impl SoftContact {
     }
 
     /// r_a(θ) = L cos(β − θ) − h (28), given sin θ and cos θ, as
-    /// r_a(0) cos θ − h (1 − cos θ) + l sin θ: no cancellation of L cos(β − θ)
-    /// against h when r_a ≪ h.
+    /// r_a(0) cos θ − h (1 − cos θ) + l sin θ: r − δ_r(0) enters as it is,
+    /// not through r − δ_r(0) + h, so r_a(0) is exact even when r − δ_r(0)
+    /// is below the rounding of h (1 − cos θ is exact for the cos θ given).
     #[inline]
     fn r_a(&self, sin_t: f64, cos_t: f64) -> f64 {
-        let one_minus_cos = if cos_t > 0.0 {
-            sin_t * sin_t / (1.0 + cos_t)
-        } else {
-            1.0 - cos_t
-        };
-        self.r_a0 * cos_t - self.setup.h * one_minus_cos + self.setup.l * sin_t
+        self.r_a0 * cos_t - self.setup.h * (1.0 - cos_t) + self.setup.l * sin_t
     }
 
     /// ρ = (x − a)/(x + a) of (36), x = tan((β − θ)/2) = lever / D, from
@@ -472,7 +468,7 @@ impl SoftContact {
     #[inline]
     pub fn state_sc(&self, theta: f64, sin_t: f64, cos_t: f64) -> ContactState {
         let st = &self.setup;
-        // L cos(β − θ) and L sin(β − θ), from L cos β = d0 and L sin β = l.
+        // L sin(β − θ), from L cos β = d0 and L sin β = l.
         let lever = st.l * cos_t - self.d0 * sin_t;
         let r_a = self.r_a(sin_t, cos_t); // (28)
         let delta_r = st.fingertip.radius - r_a; // (29)

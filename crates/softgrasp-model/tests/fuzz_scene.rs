@@ -630,10 +630,33 @@ fn random_polygons_are_rejected_or_valid() {
         1 => (prop::sample::select(EDGES), prop::sample::select(EDGES)),
         1 => (prop::sample::select(&[-50.0, 50.0, 0.0][..]), prop::sample::select(&[-60.0, 60.0, 0.0][..])),
     ];
+    // Or the paper's box with a vertex added above its top or below its
+    // bottom (convex for |x| < 50, d > 0), maybe one vertex moved.
+    let boxed = (
+        -49.0..49.0f64,
+        prop_oneof![0.001..40.0f64, -40.0..-0.001f64],
+        proptest::option::of((0usize..5, -1.0..1.0f64, -1.0..1.0f64)),
+    )
+        .prop_map(|(x, d, moved)| {
+            let mut vs = vec![(50.0, -60.0), (50.0, 60.0), (-50.0, 60.0), (-50.0, -60.0)];
+            if d > 0.0 {
+                vs.insert(2, (x, 60.0 + d));
+            } else {
+                vs.push((x, -60.0 + d));
+            }
+            if let Some((k, dx, dy)) = moved {
+                vs[k].0 += dx;
+                vs[k].1 += dy;
+            }
+            vs
+        });
+    let vertices = prop_oneof![
+        1 => proptest::collection::vec(vertex, 0..10),
+        1 => boxed,
+    ];
     fuzz(
         "random_polygons_are_rejected_or_valid",
-
-        (proptest::collection::vec(vertex, 0..10), proptest::bool::ANY).prop_map(|(vs, face)| {
+        (vertices, proptest::bool::ANY).prop_map(|(vs, face)| {
             let poly: Vec<Value> = vs.iter().map(|(x, y)| json!([x, y])).collect();
             let mut c0 = json!({"l": 50.0, "h": 50.0, "phi0_deg": 90.0, "delta_r0": 2.0, "delta_phi0_deg": 10.0});
             if face {
