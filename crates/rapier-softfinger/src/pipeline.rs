@@ -177,6 +177,8 @@ struct Load {
     body: RigidBodyHandle,
     force: Vec2,
     torque: f64,
+    /// ω² accumulated over the body's contacts.
+    omega2: f64,
 }
 
 /// Role of a collider, looked up by its arena index.
@@ -216,6 +218,25 @@ struct Frame {
     sleep_clock: bool,
 }
 
+impl Frame {
+    /// The collider's position \[world units\]; NaN when it is missing.
+    fn centre(&self) -> Vec2 {
+        if self.ok {
+            v64(self.pose.translation)
+        } else {
+            Vec2::new(f64::NAN, f64::NAN)
+        }
+    }
+
+    /// Whether the collider has moved by more than √`limit2` from `r0`, its
+    /// position when the neighbour list was built. A collider that appears or
+    /// disappears (NaN on one side) also counts as moved.
+    fn moved_from(&self, r0: Vec2, limit2: f64) -> bool {
+        let d = self.centre() - r0;
+        (d.dot(d) > limit2 || d.dot(d).is_nan()) && (self.ok || r0.is_finite())
+    }
+}
+
 impl Default for Frame {
     fn default() -> Self {
         Self {
@@ -251,8 +272,6 @@ struct Scratch {
     /// Per body arena index: the stamp of the step that last loaded it, and
     /// its entry in `loads`.
     body_stamp: Vec<(u32, u32)>,
-    /// Per body arena index: ω² accumulated this step, valid with `body_stamp2`.
-    omega2: Vec<(u32, f64)>,
     cells: Vec<(i64, i64, u32)>,
     kinematic: Vec<(RigidBodyHandle, Pose, Pose)>,
 }
@@ -301,6 +320,9 @@ pub struct SoftFingerPipeline {
     roles_dirty: bool,
     #[cfg_attr(feature = "serde-serialize", serde(skip))]
     stamp: u32,
+    /// Largest finger radius \[mm\], set with the roles.
+    #[cfg_attr(feature = "serde-serialize", serde(skip))]
+    max_finger_radius: f64,
     #[cfg_attr(feature = "serde-serialize", serde(skip))]
     scratch: Scratch,
 }
@@ -378,6 +400,7 @@ impl SoftFingerPipeline {
             roles: Vec::new(),
             roles_dirty: false,
             stamp: 0,
+            max_finger_radius: 0.0,
             scratch: Scratch::default(),
         }
     }
@@ -550,6 +573,11 @@ impl SoftFingerPipeline {
         pairs.sort_by_key(|(_, s)| (s.fi, s.oi));
         self.reports = pairs.iter().map(|p| p.0).collect();
         self.states = pairs.iter().map(|p| p.1).collect();
+        self.max_finger_radius = self
+            .fingers
+            .iter()
+            .map(|e| e.finger.fingertip.radius)
+            .fold(0.0, f64::max);
         self.neighbours_valid = false;
         self.roles_dirty = false;
     }
@@ -1006,7 +1034,11 @@ impl SoftFingerPipeline {
         };
         let mut scratch = std::mem::take(&mut self.scratch);
         let mpu = self.meters_per_unit;
-        gather(
+        // The neighbour list's staleness test runs as the frames are gathered.
+        let skin = self.skin();
+        let limit2 = 0.25 * skin * skin;
+        let valid = self.neighbours_valid;
+        let moved_fingers = gather(
             &mut scratch.fingers,
             self.fingers.iter().map(|e| (e.handle, Some(e.local))),
             bodies,
@@ -1014,8 +1046,9 @@ impl SoftFingerPipeline {
             dt,
             alpha,
             mpu,
+            valid.then_some((self.ref_fingers.as_slice(), limit2)),
         );
-        gather(
+        let moved_objects = gather(
             &mut scratch.objects,
             self.objects.iter().map(|e| (e.handle, None)),
             bodies,
@@ -1023,8 +1056,9 @@ impl SoftFingerPipeline {
             dt,
             alpha,
             mpu,
+            valid.then_some((self.ref_objects.as_slice(), limit2)),
         );
-        self.update_neighbours(&mut scratch);
+        self.update_neighbours(&mut scratch, moved_fingers || moved_objects);
         scratch.loads.clear();
         scratch.wakes.clear();
         scratch.additions.clear();
@@ -1052,6 +1086,7 @@ impl SoftFingerPipeline {
         // the list was just rebuilt without it.
         let (mut i, mut j) = (0usize, 0usize);
         let mut any_dead = false;
+        let mut additions = std::mem::take(&mut scratch.additions);
         loop {
             let nk = self.neighbours.get(i).copied();
             let ck = self.states.get(j).map(|s| (s.fi, s.oi));
@@ -1075,23 +1110,30 @@ impl SoftFingerPipeline {
                     (b, Some(j - 1))
                 }
             };
-            let old_state = old.map(|k| (&self.reports[k], &self.states[k]));
-            match ctx.evaluate(pair, old_state, &mut scratch) {
-                Outcome::Touching(rep, st, w2) => {
+            // The report and state are written where they go, not returned.
+            let outcome = match old {
+                Some(k) => {
+                    let prev = (self.reports[k].force, self.states[k]);
+                    let (reports, states) = (&mut self.reports, &mut self.states);
+                    ctx.evaluate(pair, Some(prev), &mut scratch, |rep, st| {
+                        reports[k] = rep;
+                        states[k] = st;
+                    })
+                }
+                None => {
+                    let (events, additions) = (&mut self.events, &mut additions);
+                    ctx.evaluate(pair, None, &mut scratch, |rep, st| {
+                        events.push(ContactEvent::Started {
+                            finger: rep.finger,
+                            object: rep.object,
+                        });
+                        additions.push((rep, st));
+                    })
+                }
+            };
+            match outcome {
+                Outcome::Touching(w2) => {
                     omega_max2 = omega_max2.max(w2);
-                    match old {
-                        Some(k) => {
-                            self.reports[k] = rep;
-                            self.states[k] = st;
-                        }
-                        None => {
-                            self.events.push(ContactEvent::Started {
-                                finger: rep.finger,
-                                object: rep.object,
-                            });
-                            scratch.additions.push((rep, st));
-                        }
-                    }
                 }
                 Outcome::Asleep => {
                     if let Some(k) = old {
@@ -1111,6 +1153,7 @@ impl SoftFingerPipeline {
             }
         }
         self.omega_max = omega_max2.sqrt();
+        scratch.additions = additions;
         scratch.fingers = finger_frames;
         scratch.objects = object_frames;
         if any_dead {
@@ -1167,47 +1210,28 @@ impl SoftFingerPipeline {
         self.scratch.saved.clear();
     }
 
+    /// Skin of the neighbour list \[world units\]: half the largest finger radius.
+    fn skin(&self) -> f64 {
+        0.5 * (self.max_finger_radius / self.mm_per_unit())
+    }
+
     /// Rebuilds the neighbour list if it is stale: after a registration, or
-    /// when a finger or object has moved by more than half the skin.
-    fn update_neighbours(&mut self, scratch: &mut Scratch) {
-        let mm = self.mm_per_unit();
-        let max_r = self
-            .fingers
-            .iter()
-            .map(|e| e.finger.fingertip.radius)
-            .fold(0.0, f64::max)
-            / mm;
-        let skin = 0.5 * max_r;
-        let centre = |fr: &Frame| {
-            if fr.ok {
-                v64(fr.pose.translation)
-            } else {
-                Vec2::new(f64::NAN, f64::NAN)
-            }
-        };
-        if self.neighbours_valid
-            && self.ref_fingers.len() == scratch.fingers.len()
-            && self.ref_objects.len() == scratch.objects.len()
-        {
-            let limit2 = 0.25 * skin * skin;
-            // A collider that appears or disappears (NaN on one side) also counts as moved.
-            let moved = |refs: &[Vec2], frames: &[Frame]| {
-                frames.iter().zip(refs).any(|(fr, &r0)| {
-                    let d = centre(fr) - r0;
-                    (d.dot(d) > limit2 || d.dot(d).is_nan()) && (fr.ok || r0.is_finite())
-                })
-            };
-            if !moved(&self.ref_fingers, &scratch.fingers)
-                && !moved(&self.ref_objects, &scratch.objects)
-            {
-                return;
-            }
+    /// when a finger or object has moved by more than half the skin (`moved`,
+    /// from [`gather`]).
+    fn update_neighbours(&mut self, scratch: &mut Scratch, moved: bool) {
+        if self.neighbours_valid && !moved {
+            return;
         }
+        let mm = self.mm_per_unit();
+        let max_r = self.max_finger_radius / mm;
+        let skin = 0.5 * max_r;
         // Rebuild on a grid of cells as wide as the largest reach.
         self.ref_fingers.clear();
-        self.ref_fingers.extend(scratch.fingers.iter().map(centre));
+        self.ref_fingers
+            .extend(scratch.fingers.iter().map(Frame::centre));
         self.ref_objects.clear();
-        self.ref_objects.extend(scratch.objects.iter().map(centre));
+        self.ref_objects
+            .extend(scratch.objects.iter().map(Frame::centre));
         let bound = |e: &ObjectEntry| e.outline.bounding_radius() / mm;
         let max_bound = self.objects.iter().map(bound).fold(0.0, f64::max);
         let cell = (max_bound + max_r + skin).max(1e-12);
@@ -1250,7 +1274,11 @@ impl SoftFingerPipeline {
 
 /// Gathers, once per step, what the contacts need of each collider and its
 /// body. `local` is a finger's (cos, sin) of its local rotation; `None` for
-/// objects.
+/// objects. With `refs` (the positions the neighbour list was built from, and
+/// the squared distance that makes it stale), returns whether any collider
+/// moved by more than that or the number of colliders changed; without,
+/// returns true.
+#[allow(clippy::too_many_arguments)]
 fn gather(
     out: &mut Vec<Frame>,
     entries: impl Iterator<Item = (ColliderHandle, Option<(f64, f64)>)>,
@@ -1259,67 +1287,90 @@ fn gather(
     dt: f64,
     alpha: f64,
     meters_per_unit: f64,
-) {
+    refs: Option<(&[Vec2], f64)>,
+) -> bool {
     out.clear();
-    for (h, local) in entries {
-        let Some(co) = colliders
-            .get(h)
-            .filter(|c| c.is_enabled() && !c.is_sensor())
-        else {
-            out.push(Frame::default());
-            continue;
-        };
-        let handle = co.parent();
-        let body = handle.and_then(|p| bodies.get(p));
-        // Rapier keeps rotations unit to the precision of its `Real`.
-        let unit = |q: Rotation| (f(q.re), f(q.im));
-        let flagged = co
-            .active_hooks()
-            .contains(ActiveHooks::FILTER_CONTACT_PAIRS);
-        let (solver_groups, types) = (co.solver_groups(), co.active_collision_types());
-        let ty = body.map_or(RigidBodyType::Fixed, |b| b.body_type());
-        // A fixed body needs its pose only.
-        let (pose, bpose) = if ty == RigidBodyType::Fixed {
-            match (body, co.position_wrt_parent()) {
-                (Some(b), Some(rel)) => (*b.position() * *rel, Some(*b.position())),
-                _ => (*co.position(), None),
-            }
-        } else {
-            collider_pose(co, body, dt, alpha)
-        };
-        let rot = match local {
-            Some((lc, ls)) => {
-                let (bc, bs) = unit(bpose.unwrap_or(pose).rotation);
-                (bc * lc - bs * ls, bs * lc + bc * ls)
-            }
-            None => unit(pose.rotation),
-        };
-        let mut fr = Frame {
-            ok: true,
-            body: handle,
-            ty,
-            pose,
-            rot,
-            solver_groups,
-            types,
-            flagged,
-            ..Frame::default()
-        };
-        if let (Some(b), false) = (body, ty == RigidBodyType::Fixed) {
-            fr.moving = moving(b);
-            fr.sleep_clock = b.activation().time_since_can_sleep > 0.0;
-            let mp = b.mass_properties();
-            fr.com = match (alpha == 0.0, bpose) {
-                (false, Some(bp)) => v64(bp.transform_point(mp.local_mprops.local_com)),
-                _ => v64(mp.world_com),
-            };
-            fr.inv_m = f(mp.effective_inv_mass.x.max(mp.effective_inv_mass.y));
-            fr.inv_i = f(mp.effective_world_inv_inertia) / (meters_per_unit * meters_per_unit);
-        } else if let Some(b) = body {
-            fr.com = v64(b.mass_properties().world_com);
+    let mut moved = refs.is_none();
+    for (k, (h, local)) in entries.enumerate() {
+        let fr = frame(h, local, bodies, colliders, dt, alpha, meters_per_unit);
+        if let Some((refs, limit2)) = refs {
+            moved = moved || refs.get(k).is_none_or(|&r0| fr.moved_from(r0, limit2));
         }
         out.push(fr);
     }
+    if let Some((refs, _)) = refs {
+        moved = moved || refs.len() != out.len();
+    }
+    moved
+}
+
+/// One collider's [`Frame`] (see [`gather`]).
+#[inline]
+fn frame(
+    h: ColliderHandle,
+    local: Option<(f64, f64)>,
+    bodies: &RigidBodySet,
+    colliders: &ColliderSet,
+    dt: f64,
+    alpha: f64,
+    meters_per_unit: f64,
+) -> Frame {
+    let Some(co) = colliders
+        .get(h)
+        .filter(|c| c.is_enabled() && !c.is_sensor())
+    else {
+        return Frame::default();
+    };
+    let handle = co.parent();
+    let body = handle.and_then(|p| bodies.get(p));
+    // Rapier keeps rotations unit to the precision of its `Real`.
+    let unit = |q: Rotation| (f(q.re), f(q.im));
+    let flagged = co
+        .active_hooks()
+        .contains(ActiveHooks::FILTER_CONTACT_PAIRS);
+    let (solver_groups, types) = (co.solver_groups(), co.active_collision_types());
+    let ty = body.map_or(RigidBodyType::Fixed, |b| b.body_type());
+    // A fixed body needs its pose only.
+    let (pose, bpose) = if ty == RigidBodyType::Fixed {
+        match (body, co.position_wrt_parent()) {
+            (Some(b), Some(rel)) => (*b.position() * *rel, Some(*b.position())),
+            _ => (*co.position(), None),
+        }
+    } else {
+        collider_pose(co, body, dt, alpha)
+    };
+    let rot = match local {
+        Some((lc, ls)) => {
+            let (bc, bs) = unit(bpose.unwrap_or(pose).rotation);
+            (bc * lc - bs * ls, bs * lc + bc * ls)
+        }
+        None => unit(pose.rotation),
+    };
+    let mut fr = Frame {
+        ok: true,
+        body: handle,
+        ty,
+        pose,
+        rot,
+        solver_groups,
+        types,
+        flagged,
+        ..Frame::default()
+    };
+    // The centre of mass, masses and sleep state matter for moving bodies
+    // only (the contacts load and wake dynamic bodies alone).
+    if let (Some(b), false) = (body, ty == RigidBodyType::Fixed) {
+        fr.moving = moving(b);
+        fr.sleep_clock = b.activation().time_since_can_sleep > 0.0;
+        let mp = b.mass_properties();
+        fr.com = match (alpha == 0.0, bpose) {
+            (false, Some(bp)) => v64(bp.transform_point(mp.local_mprops.local_com)),
+            _ => v64(mp.world_com),
+        };
+        fr.inv_m = f(mp.effective_inv_mass.x.max(mp.effective_inv_mass.y));
+        fr.inv_i = f(mp.effective_world_inv_inertia) / (meters_per_unit * meters_per_unit);
+    }
+    fr
 }
 
 /// Integration parameters for one of `k` equal parts of a step.
@@ -1360,10 +1411,10 @@ fn merge_additions(
     std::mem::swap(states, &mut scratch.merged_states);
 }
 
-#[allow(clippy::large_enum_variant)] // built and consumed at once, never stored
 enum Outcome {
-    /// In contact: the new report and state, and the largest ω² of its bodies.
-    Touching(ContactReport, ContactDyn, f64),
+    /// In contact (the new report and state went to the caller's sink): the
+    /// largest ω² of its bodies.
+    Touching(f64),
     /// Nothing moved: the contact is kept as it was.
     Asleep,
     /// Not in contact.
@@ -1400,28 +1451,25 @@ fn add_load(
     if scratch.body_stamp.len() <= i {
         scratch.body_stamp.resize(i + 1, (0, 0));
     }
-    if scratch.omega2.len() <= i {
-        scratch.omega2.resize(i + 1, (0, 0.0));
-    }
-    let slot = scratch.body_stamp[i];
+    let slot = &mut scratch.body_stamp[i];
     if slot.0 == stamp {
         let l = &mut scratch.loads[slot.1 as usize];
         l.force = l.force + force;
         l.torque += torque;
+        l.omega2 += omega2;
+        l.omega2
     } else {
-        scratch.body_stamp[i] = (stamp, scratch.loads.len() as u32);
+        *slot = (stamp, scratch.loads.len() as u32);
+        // As accumulated from 0 (which turns −0 into +0).
+        let omega2 = 0.0 + omega2;
         scratch.loads.push(Load {
             body,
             force,
             torque,
+            omega2,
         });
+        omega2
     }
-    let w = &mut scratch.omega2[i];
-    if w.0 != stamp {
-        *w = (stamp, 0.0);
-    }
-    w.1 += omega2;
-    w.1
 }
 
 /// Whether a body takes part in this step's motion.
@@ -1475,11 +1523,14 @@ fn collider_pose(
 }
 
 impl EvalContext<'_> {
+    /// One pair: `old` is the force of its last report and its state, if it
+    /// was in contact; when it touches, the new report and state go to `emit`.
     fn evaluate(
         &self,
         (fi, oi): (u32, u32),
-        old: Option<(&ContactReport, &ContactDyn)>,
+        old: Option<(Vector, ContactDyn)>,
         scratch: &mut Scratch,
+        emit: impl FnOnce(ContactReport, ContactDyn),
     ) -> Outcome {
         let fe = &self.fingers[fi as usize];
         let oe = &self.objects[oi as usize];
@@ -1657,8 +1708,8 @@ impl EvalContext<'_> {
             }
         }
         // Keep the pair awake while its force is still changing.
-        if let Some((rep, _)) = old {
-            let change = v64(rep.force) - force_w;
+        if let Some((old_force, _)) = old {
+            let change = v64(old_force) - force_w;
             if change.dot(change) > KEEP_AWAKE_FRACTION * KEEP_AWAKE_FRACTION * force_w.dot(force_w)
             {
                 // Only bodies whose sleep clock runs need it reset.
@@ -1705,6 +1756,7 @@ impl EvalContext<'_> {
             reshear: false,
             dead: false,
         };
-        Outcome::Touching(report, state, omega2)
+        emit(report, state);
+        Outcome::Touching(omega2)
     }
 }
