@@ -6,12 +6,20 @@ use softgrasp::bench::{GraspWorld, WorldKind};
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let kind = match args.get(1).map_or("soft", String::as_str) {
+        "soft" => WorldKind::SoftGroups,
         "rigid" => WorldKind::Rigid,
         "hooks" => WorldKind::SoftHooks,
-        _ => WorldKind::SoftGroups,
+        other => usage(&format!("world = {other}: must be soft, rigid or hooks")),
     };
-    let n = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1000);
-    let steps = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(50);
+    let count = |i: usize, name: &str, default: usize| match args.get(i) {
+        None => default,
+        Some(s) => match s.parse::<usize>() {
+            Ok(v) if v > 0 => v,
+            _ => usage(&format!("{name} = {s}: must be a whole number > 0")),
+        },
+    };
+    let n = count(2, "n", 1000);
+    let steps = count(3, "steps", 50);
     let mut w = GraspWorld::with_filter(n, kind, 1e-3);
     for _ in 0..20 {
         w.step();
@@ -20,4 +28,9 @@ fn main() {
         w.step();
     }
     println!("{}", w.soft.reports().len());
+}
+
+fn usage(message: &str) -> ! {
+    eprintln!("error: {message}\nusage: profile_step [soft|rigid|hooks] [n] [steps]");
+    std::process::exit(2);
 }

@@ -606,13 +606,18 @@ pub fn report_markdown(scenes: &[Scene; 3]) -> Result<String, InputError> {
     );
     let _ = writeln!(
         o,
-        "Of {} claims: {} agree, {} agree to the printed digits, {} partly, {} disagree, {} rest on an assumption.\n",
+        "Of {} claims: {} agree, {} agree to the printed digits, {} partly, {} disagree, and {} {} on an assumption.\n",
         all.iter().map(|(_, c)| c.len()).sum::<usize>(),
         count(Agreement::Agrees),
         count(Agreement::AgreesToRounding),
         count(Agreement::Partly),
         count(Agreement::Disagrees),
-        count(Agreement::Assumed)
+        count(Agreement::Assumed),
+        if count(Agreement::Assumed) == 1 {
+            "rests"
+        } else {
+            "rest"
+        }
     );
     for ((title, cl), scene) in all.iter().zip(scenes) {
         let g = scene.grasp();

@@ -16,6 +16,10 @@ const EX1: &str = r#"{"name": "example-1", "finger": {"radius": 10.0, "k_r": 0.3
 /// Example 1 with its rectangle as a polygon.
 const BOX: &str = r#""polygon": [[50, -60], [50, 60], [-50, 60], [-50, -60]]"#;
 
+/// A 1 µg object on a 20 nm square held by 1 nm fingertips: within every
+/// bound but the default inertia's.
+const TINY: &str = r#"{"finger": {"radius": 1e-6, "k_r": 0.377, "k_phi": 0.166}, "object": {"mass": 1e-9, "polygon": [[1e-5, -1e-5], [1e-5, 1e-5], [-1e-5, 1e-5], [-1e-5, -1e-5]]}, "contacts": [{"l": 0, "h": 1e-5, "phi0_deg": 90, "delta_r0": 1e-7, "delta_phi0_deg": 0}, {"l": 0, "h": 1e-5, "phi0_deg": 90, "delta_r0": 1e-7, "delta_phi0_deg": 0}]}"#;
+
 /// EX1 with `from` (which must occur once) replaced by `to`.
 fn ex1(from: &str, to: &str) -> String {
     assert_eq!(EX1.matches(from).count(), 1, "{from}");
@@ -312,7 +316,7 @@ fn rows() -> Vec<Row> {
             r#""mass": 1e10"#,
             ex1(r#""mass": 0.3"#, r#""mass": 1e10"#),
             "object.mass",
-            "error: object.mass = 10000000000: must be in (0, 1e9] kg",
+            "error: object.mass = 10000000000: must be in [1e-9, 1e9] kg",
         ),
         scene(
             "zero height",
@@ -356,7 +360,7 @@ fn rows() -> Vec<Row> {
             r#""inertia": 1e22"#,
             ex1(r#""width": 100.0"#, r#""width": 100.0, "inertia": 1e22"#),
             "object.inertia",
-            "error: object.inertia = 1.000000e22: must be in (0, 1e21] kg*mm^2",
+            "error: object.inertia = 1.000000e22: must be in [1e-18, 1e21] kg*mm^2",
         ),
         // --- Contacts.
         scene(
@@ -1343,6 +1347,27 @@ fn rows() -> Vec<Row> {
             &["demo", "gripper", "--impulse", "nan"],
             "--impulse",
             "error: --impulse = NaN: must be in [-0.1, 0.1] N*m*s",
+        ),
+        scene(
+            "a subnormal mass (its uniform inertia underflows to 0)",
+            r#""mass": 5e-324"#,
+            ex1(r#""mass": 0.3"#, r#""mass": 5e-324"#),
+            "object.mass",
+            "error: object.mass = 4.940656e-324: must be in [1e-9, 1e9] kg",
+        ),
+        scene(
+            "inertia below 1e-18 kg·mm²",
+            r#""inertia": 1e-20"#,
+            ex1(r#""width": 100.0"#, r#""width": 100.0, "inertia": 1e-20"#),
+            "object.inertia",
+            "error: object.inertia = 1.000000e-20: must be in [1e-18, 1e21] kg*mm^2",
+        ),
+        scene(
+            "a default inertia below 1e-18 kg·mm² (1 µg on a 20 nm square)",
+            r#""mass": 1e-9, "polygon": [[1e-5, -1e-5], …], contacts with h = 1e-5 on a 1 nm finger"#,
+            TINY.to_string(),
+            "object.inertia",
+            "error: object.inertia = 6.666667e-20: the uniform-density default for this mass and shape must be in [1e-18, 1e21] kg*mm^2; give object.inertia",
         ),
     ]
 }

@@ -694,10 +694,9 @@ struct Coverage {
     started: usize,
     ended: usize,
     split_steps: usize,
-    /// Object-steps in all, and those with the object outside the walled box: a contact
-    /// driven past its fingertip's base (φ ∉ (0, π)) meets the clamped shear law, whose
-    /// stiffness no step split resolves, and can launch a body through a wall (seen about
-    /// once in 2000 cases).
+    /// Object-steps in all, and those with the object outside the walled box: something
+    /// launched it through a wall, as a contact driven past its fingertip's base did while
+    /// the shear law was held only 1e-3 rad inside the base.
     object_steps: usize,
     outside: usize,
 }
@@ -810,7 +809,10 @@ fn random_worlds_stay_finite_and_account_for_every_contact() {
                 && t.split_steps > 0,
             "{t:?}"
         );
-        assert!(t.outside * 10 < t.object_steps, "{t:?}");
+        // Since the shear law is held 5° inside the fingertip's base (`BASE_MARGIN`), no
+        // object has left the box in 4.3 M object-steps of long runs; with the old 1e-3 rad
+        // margin 0.05-0.14 % of object-steps were outside. One in 10 000 tells the two apart.
+        assert!(t.outside * 10_000 <= t.object_steps, "{t:?}");
     }
 }
 

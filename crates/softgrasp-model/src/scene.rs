@@ -19,11 +19,11 @@
 //! |---|---|---|
 //! | `name` | label for reports | optional string |
 //! | `finger` | fingertip `{radius, k_r, k_phi}` \[mm, N/mm², N/mm²\] | radius in [1e-6, 1e6], k_r and k_phi in (0, 1e9]; optional if every contact has its own |
-//! | `object.mass` | m \[kg\] | in (0, 1e9] |
+//! | `object.mass` | m \[kg\] | in [1e-9, 1e9] |
 //! | `object.height` | extent along y \[mm\]; top and bottom faces at ±height/2 | in (0, 2e6]; required without `polygon` |
 //! | `object.width` | extent along x \[mm\] | in (0, 2e6]; must equal the sum of the h of the faces at 0° and 180° |
 //! | `object.polygon` | CCW vertices `[\[x, y\], …]` \[mm\] relative to the COM, replacing the rectangle | strictly convex, COM inside, each coordinate in [−1e6, 1e6] |
-//! | `object.inertia` | about the COM \[kg·mm²\] | in (0, 1e21]; default: uniform density over the shape |
+//! | `object.inertia` | about the COM \[kg·mm²\] | in [1e-18, 1e21]; default: uniform density over the shape, which must lie in the same range |
 //! | `contacts[i].l` | offset along the face tangent t = k × n \[mm\] | inside the face, in [−1e6, 1e6] |
 //! | `contacts[i].h` | distance of the face from the COM \[mm\] | in (0, 1e6], and the face's actual distance |
 //! | `contacts[i].phi0_deg` | φ(0) \[deg\] | in (0, 180), at least 1e-9 from either end |
@@ -39,9 +39,10 @@
 //! and bottom at ±height/2. Unknown fields are errors.
 //!
 //! The bounds ([`MIN_RADIUS`], [`MAX_LENGTH`], [`MAX_STIFFNESS`],
-//! [`MAX_MASS`], [`MAX_INERTIA`]) keep every product the model forms (r³ k_φ, L² F_r,
-//! m × area, …) inside `f64`: a scene within them gives finite numbers
-//! everywhere.
+//! [`MIN_MASS`], [`MAX_MASS`], [`MIN_INERTIA`], [`MAX_INERTIA`]) keep every
+//! product the model forms (r³ k_φ, L² F_r, m × area, …) inside `f64`: a
+//! scene within them gives finite numbers everywhere, and its mass and
+//! inertia stay normal numbers in the simulator's `f32` SI units.
 
 use crate::contact::ContactSetup;
 use crate::error::{InputError, finite, positive, show};
@@ -154,8 +155,15 @@ pub const MIN_RADIUS: f64 = 1e-6;
 pub const MIN_PHI0_DEG: f64 = 1e-9;
 /// The largest k_r or k_φ \[N/mm²\].
 pub const MAX_STIFFNESS: f64 = 1e9;
+/// The smallest mass \[kg\] (1 µg). Below it, a uniform inertia m J/A
+/// can underflow to 0 (m = 5e-324 kg did), and an `f32` simulator sees no
+/// mass at all.
+pub const MIN_MASS: f64 = 1e-9;
 /// The largest mass \[kg\].
 pub const MAX_MASS: f64 = 1e9;
+/// The smallest moment of inertia about the COM \[kg·mm²\]: 1e-24 kg·m²,
+/// a normal `f32`.
+pub const MIN_INERTIA: f64 = 1e-18;
 /// The largest moment of inertia \[kg·mm²\].
 pub const MAX_INERTIA: f64 = 1e21;
 
@@ -169,6 +177,20 @@ fn positive_at_most(field: &str, x: f64, max: f64, unit: &str) -> Result<f64, In
             field,
             show(x),
             format!("must be in (0, {max:e}] {unit}"),
+        ))
+    }
+}
+
+/// `Ok(x)` if `x` is finite and in [min, max].
+fn positive_within(field: &str, x: f64, min: f64, max: f64, unit: &str) -> Result<f64, InputError> {
+    positive(field, x)?;
+    if (min..=max).contains(&x) {
+        Ok(x)
+    } else {
+        Err(InputError::new(
+            field,
+            show(x),
+            format!("must be in [{min:e}, {max:e}] {unit}"),
         ))
     }
 }
@@ -268,7 +290,7 @@ impl Scene {
             check_fingertip(f).map_err(|e| e.within("finger"))?;
         }
         let obj = &spec.object;
-        positive_at_most("object.mass", obj.mass, MAX_MASS, "kg")?;
+        positive_within("object.mass", obj.mass, MIN_MASS, MAX_MASS, "kg")?;
         if spec.contacts.is_empty() {
             return Err(InputError::new(
                 "contacts",
@@ -293,8 +315,21 @@ impl Scene {
             Some(v) => polygon(obj, v, &typed_deg, &mut setups)?,
         };
         let inertia = match obj.inertia {
-            Some(i) => positive_at_most("object.inertia", i, MAX_INERTIA, "kg*mm^2")?,
-            None => uniform_inertia(&polygon, obj.mass),
+            Some(i) => positive_within("object.inertia", i, MIN_INERTIA, MAX_INERTIA, "kg*mm^2")?,
+            None => {
+                let i = uniform_inertia(&polygon, obj.mass);
+                if !(MIN_INERTIA..=MAX_INERTIA).contains(&i) {
+                    return Err(InputError::new(
+                        "object.inertia",
+                        show(i),
+                        format!(
+                            "the uniform-density default for this mass and shape must be in \
+                             [{MIN_INERTIA:e}, {MAX_INERTIA:e}] kg*mm^2; give object.inertia"
+                        ),
+                    ));
+                }
+                i
+            }
         };
         let grasp = Grasp::new(&setups)?;
         Ok(Scene {

@@ -102,4 +102,7 @@ fn the_bugs_found_by_fuzzing_stay_fixed() {
     // A radius that overflows r³ is outside the scene bounds.
     let e = Scene::from_json(&read("bug-12-f-phi-inf-huge-radius.json")).unwrap_err();
     assert_eq!(e.field, "finger.radius");
+    // A subnormal mass gave a uniform inertia of 0; masses start at 1e-9 kg.
+    let e = Scene::from_json(&read("bug-15-inertia-underflow-subnormal-mass.json")).unwrap_err();
+    assert_eq!(e.field, "object.mass");
 }

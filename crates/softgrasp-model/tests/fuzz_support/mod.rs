@@ -121,8 +121,15 @@ pub fn thetas(grasp: &Grasp) -> Vec<f64> {
 pub fn check_scene(scene: &Scene) -> Result<(), Broken> {
     finite("scene.mass", scene.mass)?;
     finite("scene.inertia", scene.inertia)?;
-    if scene.inertia <= 0.0 {
-        return Err(format!("scene.inertia = {} <= 0", scene.inertia));
+    // Within the bounds, so that an f32 simulator in SI units sees a
+    // normal mass and inertia (a subnormal mass once gave inertia 0).
+    if !(scene.mass >= softgrasp_model::scene::MIN_MASS
+        && scene.inertia >= softgrasp_model::scene::MIN_INERTIA)
+    {
+        return Err(format!(
+            "scene.mass = {:e}, scene.inertia = {:e}: below the bounds",
+            scene.mass, scene.inertia
+        ));
     }
     for (i, p) in scene.polygon.iter().enumerate() {
         if !p.is_finite() {
