@@ -191,38 +191,98 @@ struct Role {
 }
 
 /// What a step needs of a finger's or an object's collider and body, gathered
-/// once per step.
+/// once per step. Packed into one cache line (64 bytes with `f32`): what is
+/// kept in Rapier's `Real` is widened where it is used, as it was before.
 #[derive(Clone, Copy, Debug)]
 struct Frame {
-    /// The collider exists, is enabled and is not a sensor.
-    ok: bool,
-    body: Option<RigidBodyHandle>,
-    ty: RigidBodyType,
-    moving: bool,
-    /// The collider's world pose at the evaluation time.
-    pose: Pose,
     /// cos and sin of the frame: the finger frame (body and local rotation)
-    /// or the object collider's rotation.
+    /// or the object collider's rotation (then exactly its pose's rotation).
     rot: (f64, f64),
+    /// The collider's world position at the evaluation time.
+    translation: Vector,
     /// The body's centre of mass at the evaluation time \[world units\].
-    com: Vec2,
-    /// Effective inverse mass \[1/kg\] and inverse inertia \[1/(kg·m²)\].
-    inv_m: f64,
-    inv_i: f64,
+    com: Vector,
+    /// Effective inverse mass \[1/kg\] and Rapier's effective world inverse
+    /// inertia (in world units).
+    inv_m: Real,
+    inv_i_world: Real,
+    /// The parent body's handle (raw parts), if [`Self::HAS_BODY`].
+    body: (u32, u32),
     solver_groups: InteractionGroups,
     types: ActiveCollisionTypes,
-    /// The user asked for contact-pair filtering on the collider.
-    flagged: bool,
-    /// The body is counting towards sleep (its velocity is below Rapier's
-    /// thresholds).
-    sleep_clock: bool,
+    ty: RigidBodyType,
+    /// [`Self::OK`], [`Self::HAS_BODY`], [`Self::MOVING`], [`Self::FLAGGED`],
+    /// [`Self::SLEEP_CLOCK`].
+    bits: u8,
 }
 
+#[cfg(not(feature = "f64"))]
+const _: () = assert!(std::mem::size_of::<Frame>() == 64);
+
 impl Frame {
+    /// The collider exists, is enabled and is not a sensor.
+    const OK: u8 = 1;
+    /// The collider has a parent body.
+    const HAS_BODY: u8 = 2;
+    /// The body takes part in this step's motion.
+    const MOVING: u8 = 4;
+    /// The user asked for contact-pair filtering on the collider.
+    const FLAGGED: u8 = 8;
+    /// The body is counting towards sleep (its velocity is below Rapier's
+    /// thresholds).
+    const SLEEP_CLOCK: u8 = 16;
+
+    fn ok(&self) -> bool {
+        self.bits & Self::OK != 0
+    }
+
+    fn moving(&self) -> bool {
+        self.bits & Self::MOVING != 0
+    }
+
+    fn flagged(&self) -> bool {
+        self.bits & Self::FLAGGED != 0
+    }
+
+    fn sleep_clock(&self) -> bool {
+        self.bits & Self::SLEEP_CLOCK != 0
+    }
+
+    fn body(&self) -> Option<RigidBodyHandle> {
+        (self.bits & Self::HAS_BODY != 0)
+            .then(|| RigidBodyHandle::from_raw_parts(self.body.0, self.body.1))
+    }
+
+    /// An object collider's world pose at the evaluation time (a finger's
+    /// frame keeps the finger rotation instead; only its translation counts).
+    fn object_pose(&self) -> Pose {
+        Pose::from_parts(
+            self.translation,
+            Rotation {
+                re: r(self.rot.0),
+                im: r(self.rot.1),
+            },
+        )
+    }
+
+    fn com(&self) -> Vec2 {
+        v64(self.com)
+    }
+
+    /// Effective inverse mass \[1/kg\].
+    fn inv_m(&self) -> f64 {
+        f(self.inv_m)
+    }
+
+    /// Effective inverse inertia \[1/(kg·m²)\].
+    fn inv_i(&self, meters_per_unit: f64) -> f64 {
+        f(self.inv_i_world) / (meters_per_unit * meters_per_unit)
+    }
+
     /// The collider's position \[world units\]; NaN when it is missing.
     fn centre(&self) -> Vec2 {
-        if self.ok {
-            v64(self.pose.translation)
+        if self.ok() {
+            v64(self.translation)
         } else {
             Vec2::new(f64::NAN, f64::NAN)
         }
@@ -233,26 +293,23 @@ impl Frame {
     /// disappears (NaN on one side) also counts as moved.
     fn moved_from(&self, r0: Vec2, limit2: f64) -> bool {
         let d = self.centre() - r0;
-        (d.dot(d) > limit2 || d.dot(d).is_nan()) && (self.ok || r0.is_finite())
+        (d.dot(d) > limit2 || d.dot(d).is_nan()) && (self.ok() || r0.is_finite())
     }
 }
 
 impl Default for Frame {
     fn default() -> Self {
         Self {
-            ok: false,
-            body: None,
-            ty: RigidBodyType::Fixed,
-            moving: false,
-            pose: Pose::IDENTITY,
             rot: (1.0, 0.0),
-            com: Vec2::ZERO,
+            translation: Vector::ZERO,
+            com: Vector::ZERO,
             inv_m: 0.0,
-            inv_i: 0.0,
+            inv_i_world: 0.0,
+            body: (0, 0),
             solver_groups: InteractionGroups::all(),
             types: ActiveCollisionTypes::default(),
-            flagged: false,
-            sleep_clock: false,
+            ty: RigidBodyType::Fixed,
+            bits: 0,
         }
     }
 }
@@ -1045,7 +1102,6 @@ impl SoftFingerPipeline {
             colliders,
             dt,
             alpha,
-            mpu,
             valid.then_some((self.ref_fingers.as_slice(), limit2)),
         );
         let moved_objects = gather(
@@ -1055,7 +1111,6 @@ impl SoftFingerPipeline {
             colliders,
             dt,
             alpha,
-            mpu,
             valid.then_some((self.ref_objects.as_slice(), limit2)),
         );
         self.update_neighbours(&mut scratch, moved_fingers || moved_objects);
@@ -1278,7 +1333,6 @@ impl SoftFingerPipeline {
 /// the squared distance that makes it stale), returns whether any collider
 /// moved by more than that or the number of colliders changed; without,
 /// returns true.
-#[allow(clippy::too_many_arguments)]
 fn gather(
     out: &mut Vec<Frame>,
     entries: impl Iterator<Item = (ColliderHandle, Option<(f64, f64)>)>,
@@ -1286,13 +1340,12 @@ fn gather(
     colliders: &ColliderSet,
     dt: f64,
     alpha: f64,
-    meters_per_unit: f64,
     refs: Option<(&[Vec2], f64)>,
 ) -> bool {
     out.clear();
     let mut moved = refs.is_none();
     for (k, (h, local)) in entries.enumerate() {
-        let fr = frame(h, local, bodies, colliders, dt, alpha, meters_per_unit);
+        let fr = frame(h, local, bodies, colliders, dt, alpha);
         if let Some((refs, limit2)) = refs {
             moved = moved || refs.get(k).is_none_or(|&r0| fr.moved_from(r0, limit2));
         }
@@ -1313,7 +1366,6 @@ fn frame(
     colliders: &ColliderSet,
     dt: f64,
     alpha: f64,
-    meters_per_unit: f64,
 ) -> Frame {
     let Some(co) = colliders
         .get(h)
@@ -1346,30 +1398,40 @@ fn frame(
         }
         None => unit(pose.rotation),
     };
+    let mut bits = Frame::OK;
+    if flagged {
+        bits |= Frame::FLAGGED;
+    }
     let mut fr = Frame {
-        ok: true,
-        body: handle,
-        ty,
-        pose,
         rot,
+        translation: pose.translation,
         solver_groups,
         types,
-        flagged,
+        ty,
         ..Frame::default()
     };
+    if let Some(h) = handle {
+        bits |= Frame::HAS_BODY;
+        fr.body = h.into_raw_parts();
+    }
     // The centre of mass, masses and sleep state matter for moving bodies
     // only (the contacts load and wake dynamic bodies alone).
     if let (Some(b), false) = (body, ty == RigidBodyType::Fixed) {
-        fr.moving = moving(b);
-        fr.sleep_clock = b.activation().time_since_can_sleep > 0.0;
+        if moving(b) {
+            bits |= Frame::MOVING;
+        }
+        if b.activation().time_since_can_sleep > 0.0 {
+            bits |= Frame::SLEEP_CLOCK;
+        }
         let mp = b.mass_properties();
         fr.com = match (alpha == 0.0, bpose) {
-            (false, Some(bp)) => v64(bp.transform_point(mp.local_mprops.local_com)),
-            _ => v64(mp.world_com),
+            (false, Some(bp)) => bp.transform_point(mp.local_mprops.local_com),
+            _ => mp.world_com,
         };
-        fr.inv_m = f(mp.effective_inv_mass.x.max(mp.effective_inv_mass.y));
-        fr.inv_i = f(mp.effective_world_inv_inertia) / (meters_per_unit * meters_per_unit);
+        fr.inv_m = mp.effective_inv_mass.x.max(mp.effective_inv_mass.y);
+        fr.inv_i_world = mp.effective_world_inv_inertia;
     }
+    fr.bits = bits;
     fr
 }
 
@@ -1536,7 +1598,7 @@ impl EvalContext<'_> {
         let oe = &self.objects[oi as usize];
         let ff = &self.finger_frames[fi as usize];
         let of = &self.object_frames[oi as usize];
-        if !ff.ok || !of.ok || !fe.user_groups.test(oe.user_groups) {
+        if !ff.ok() || !of.ok() || !fe.user_groups.test(oe.user_groups) {
             return Outcome::None;
         }
         // Solver groups say whether Rapier computes contact forces for a pair;
@@ -1548,14 +1610,14 @@ impl EvalContext<'_> {
         if !(ff.types.test(t1, t2) || of.types.test(t1, t2)) {
             return Outcome::None;
         }
-        if fe.user_filter || of.flagged {
+        if fe.user_filter || of.flagged() {
             let ctx = PairFilterContext {
                 bodies: self.bodies,
                 colliders: self.colliders,
                 collider1: fe.handle,
                 collider2: oe.handle,
-                rigid_body1: ff.body,
-                rigid_body2: of.body,
+                rigid_body1: ff.body(),
+                rigid_body2: of.body(),
             };
             if self.user_hooks.filter_contact_pair(&ctx).is_none() {
                 return Outcome::None;
@@ -1563,25 +1625,26 @@ impl EvalContext<'_> {
         }
         // Sleep: nothing to do while neither side moves.
         let reshear = old.is_some_and(|(_, s)| s.reshear);
-        if !ff.moving && !of.moving && old.is_some() && !reshear {
+        if !ff.moving() && !of.moving() && old.is_some() && !reshear {
             return Outcome::Asleep;
         }
         let object_dynamic = t2 == RigidBodyType::Dynamic;
         let finger_dynamic = t1 == RigidBodyType::Dynamic;
-        if ff.moving && object_dynamic && !of.moving {
-            if let Some(h) = of.body {
+        if ff.moving() && object_dynamic && !of.moving() {
+            if let Some(h) = of.body() {
                 scratch.wakes.push((h, true));
             }
         }
-        if of.moving && finger_dynamic && !ff.moving {
-            if let Some(h) = ff.body {
+        if of.moving() && finger_dynamic && !ff.moving() {
+            if let Some(h) = ff.body() {
                 scratch.wakes.push((h, false));
             }
         }
 
         let mm = self.mm;
-        let centre = ff.pose.translation;
-        let c_local = v64(of.pose.inverse_transform_point(centre)) * mm;
+        let centre = ff.translation;
+        let of_pose = of.object_pose();
+        let c_local = v64(of_pose.inverse_transform_point(centre)) * mm;
         let touch = oe.outline.touch(c_local);
         let finger = &fe.finger;
         let tip = finger.fingertip;
@@ -1650,13 +1713,13 @@ impl EvalContext<'_> {
             tip.shear_force_with(shear_c, delta_r, phi_eval, delta_phi)
                 .unwrap_or(0.0)
         };
-        let point_w = of.pose.transform_point(vr(touch.point * self.inv_mm));
+        let point_w = of_pose.transform_point(vr(touch.point * self.inv_mm));
         if finger.radial_damping > 0.0 {
             let velocity = |h: Option<RigidBodyHandle>, at: Vector| {
                 h.and_then(|h| self.bodies.get(h))
                     .map_or(Vector::ZERO, |b| b.velocity_at_point(at))
             };
-            let (v_c, v_p) = (velocity(ff.body, centre), velocity(of.body, point_w));
+            let (v_c, v_p) = (velocity(ff.body(), centre), velocity(of.body(), point_w));
             // r_a = (p − c)·u, so dr_a/dt = (v_p − v_c)·u and dδ_r/dt = −dr_a/dt \[mm/s\].
             let rate = -v64(v_p - v_c).dot(u) * mm;
             f_r = (f_r + finger.radial_damping * rate).max(0.0);
@@ -1680,9 +1743,9 @@ impl EvalContext<'_> {
         let force_n = u * f_r + u.perp() * f_phi;
         let force_w = force_n * self.inv_meters_per_unit;
         let point = v64(point_w);
-        let has_body = |fr: &Frame| fr.body.is_some() && fr.ty != RigidBodyType::Fixed;
+        let has_body = |fr: &Frame| fr.body().is_some() && fr.ty != RigidBodyType::Fixed;
         let torque = if has_body(of) {
-            (point - of.com).cross(force_w)
+            (point - of.com()).cross(force_w)
         } else {
             0.0
         };
@@ -1692,18 +1755,18 @@ impl EvalContext<'_> {
         let k_si = 1000.0 * (2.0 * tip.k_r * PI * delta_r + if deep { 0.0 } else { shear_c * inv });
         let mpu = self.meters_per_unit;
         let share = |fr: &Frame| {
-            let rho = point - fr.com;
-            k_si * (fr.inv_m + rho.dot(rho) * mpu * mpu * fr.inv_i)
+            let rho = point - fr.com();
+            k_si * (fr.inv_m() + rho.dot(rho) * mpu * mpu * fr.inv_i(mpu))
         };
         let mut omega2 = 0.0f64;
         if object_dynamic {
-            if let Some(h) = of.body {
+            if let Some(h) = of.body() {
                 omega2 = omega2.max(add_load(scratch, self.stamp, h, force_w, torque, share(of)));
             }
         }
         if finger_dynamic {
-            if let Some(h) = ff.body {
-                let t = (point - ff.com).cross(-force_w);
+            if let Some(h) = ff.body() {
+                let t = (point - ff.com()).cross(-force_w);
                 omega2 = omega2.max(add_load(scratch, self.stamp, h, -force_w, t, share(ff)));
             }
         }
@@ -1714,8 +1777,8 @@ impl EvalContext<'_> {
             {
                 // Only bodies whose sleep clock runs need it reset.
                 for h in [
-                    of.body.filter(|_| object_dynamic && of.sleep_clock),
-                    ff.body.filter(|_| finger_dynamic && ff.sleep_clock),
+                    of.body().filter(|_| object_dynamic && of.sleep_clock()),
+                    ff.body().filter(|_| finger_dynamic && ff.sleep_clock()),
                 ]
                 .into_iter()
                 .flatten()
