@@ -191,8 +191,9 @@ struct Role {
 }
 
 /// What a step needs of a finger's or an object's collider and body, gathered
-/// once per step. Packed into one cache line (64 bytes with `f32`): what is
-/// kept in Rapier's `Real` is widened where it is used, as it was before.
+/// once per step. Packed into one cache line (64 bytes with `f32`): what
+/// Rapier keeps in its `Real` is stored so and widened to `f64` where it is
+/// used.
 #[derive(Clone, Copy, Debug)]
 struct Frame {
     /// cos and sin of the frame: the finger frame (body and local rotation)
@@ -1279,7 +1280,7 @@ impl SoftFingerPipeline {
         }
         let mm = self.mm_per_unit();
         let max_r = self.max_finger_radius / mm;
-        let skin = 0.5 * max_r;
+        let skin = self.skin();
         // Rebuild on a grid of cells as wide as the largest reach.
         self.ref_fingers.clear();
         self.ref_fingers
