@@ -190,6 +190,14 @@ struct Role {
     index: u32,
 }
 
+/// A registered collider in [`SoftFingerPipeline::gather_order`]: a finger
+/// or an object, by its index.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Slot {
+    Finger(u32),
+    Object(u32),
+}
+
 /// What a step needs of a finger's or an object's collider and body, gathered
 /// once per step. Packed into one cache line (64 bytes with `f32`): what
 /// Rapier keeps in its `Real` is stored so and widened to `f64` where it is
@@ -373,6 +381,11 @@ pub struct SoftFingerPipeline {
     omega_max: f64,
     #[cfg_attr(feature = "serde-serialize", serde(skip))]
     roles: Vec<Role>,
+    /// Every registered collider once, in arena-index order (the order Rapier
+    /// stores colliders, and usually their bodies, in memory): the order
+    /// frames are gathered in. Rebuilt with the roles.
+    #[cfg_attr(feature = "serde-serialize", serde(skip))]
+    gather_order: Vec<Slot>,
     /// The roles (and contact indices) must be rebuilt before use.
     #[cfg_attr(feature = "serde-serialize", serde(skip))]
     roles_dirty: bool,
@@ -456,6 +469,7 @@ impl SoftFingerPipeline {
             neighbours_valid: false,
             omega_max: 0.0,
             roles: Vec::new(),
+            gather_order: Vec::new(),
             roles_dirty: false,
             stamp: 0,
             max_finger_radius: 0.0,
@@ -615,6 +629,13 @@ impl SoftFingerPipeline {
                 };
             }
         }
+        self.gather_order.clear();
+        self.gather_order
+            .extend(self.roles.iter().filter_map(|r| match r.kind {
+                1 => Some(Slot::Finger(r.index)),
+                2 => Some(Slot::Object(r.index)),
+                _ => None,
+            }));
         // Contacts refer to fingers and objects by index: renumber, drop the
         // ones whose collider is gone, and restore the order.
         let mut pairs: Vec<(ContactReport, ContactDyn)> = Vec::with_capacity(self.states.len());
@@ -1095,26 +1116,21 @@ impl SoftFingerPipeline {
         // The neighbour list's staleness test runs as the frames are gathered.
         let skin = self.skin();
         let limit2 = 0.25 * skin * skin;
-        let valid = self.neighbours_valid;
-        let moved_fingers = gather(
-            &mut scratch.fingers,
-            self.fingers.iter().map(|e| (e.handle, Some(e.local))),
-            bodies,
-            colliders,
+        let refs = self.neighbours_valid.then_some(References {
+            fingers: &self.ref_fingers,
+            objects: &self.ref_objects,
+            limit2,
+        });
+        let moved = gather(
+            &mut scratch,
+            &self.gather_order,
+            (&self.fingers, &self.objects),
+            (bodies, colliders),
             dt,
             alpha,
-            valid.then_some((self.ref_fingers.as_slice(), limit2)),
+            refs,
         );
-        let moved_objects = gather(
-            &mut scratch.objects,
-            self.objects.iter().map(|e| (e.handle, None)),
-            bodies,
-            colliders,
-            dt,
-            alpha,
-            valid.then_some((self.ref_objects.as_slice(), limit2)),
-        );
-        self.update_neighbours(&mut scratch, moved_fingers || moved_objects);
+        self.update_neighbours(&mut scratch, moved);
         scratch.loads.clear();
         scratch.wakes.clear();
         scratch.additions.clear();
@@ -1328,32 +1344,66 @@ impl SoftFingerPipeline {
     }
 }
 
-/// Gathers, once per step, what the contacts need of each collider and its
-/// body. `local` is a finger's (cos, sin) of its local rotation; `None` for
-/// objects. With `refs` (the positions the neighbour list was built from, and
-/// the squared distance that makes it stale), returns whether any collider
-/// moved by more than that or the number of colliders changed; without,
-/// returns true.
+/// The positions the neighbour list was built from \[world units\], and the
+/// squared distance that makes it stale.
+#[derive(Clone, Copy)]
+struct References<'a> {
+    fingers: &'a [Vec2],
+    objects: &'a [Vec2],
+    limit2: f64,
+}
+
+/// Gathers, once per step, what the contacts need of each registered collider
+/// and its body into `scratch.fingers` and `scratch.objects`, visiting the
+/// colliders in `order`: arena order, so that Rapier's colliders and bodies
+/// are read in one forward pass, the way they lie in memory, instead of one
+/// pass for the fingers and another for the objects. With `refs`, returns
+/// whether any collider moved by more than the limit or the number of
+/// colliders changed; without, returns true.
 fn gather(
-    out: &mut Vec<Frame>,
-    entries: impl Iterator<Item = (ColliderHandle, Option<(f64, f64)>)>,
-    bodies: &RigidBodySet,
-    colliders: &ColliderSet,
+    scratch: &mut Scratch,
+    order: &[Slot],
+    (fingers, objects): (&[FingerEntry], &[ObjectEntry]),
+    (bodies, colliders): (&RigidBodySet, &ColliderSet),
     dt: f64,
     alpha: f64,
-    refs: Option<(&[Vec2], f64)>,
+    refs: Option<References>,
 ) -> bool {
-    out.clear();
-    let mut moved = refs.is_none();
-    for (k, (h, local)) in entries.enumerate() {
-        let fr = frame(h, local, bodies, colliders, dt, alpha);
-        if let Some((refs, limit2)) = refs {
-            moved = moved || refs.get(k).is_none_or(|&r0| fr.moved_from(r0, limit2));
-        }
-        out.push(fr);
+    // Every slot is written below when `order` lists each collider once (it
+    // is rebuilt with the roles); the reset covers a mismatch all the same.
+    let (out_f, out_o) = (&mut scratch.fingers, &mut scratch.objects);
+    if out_f.len() != fingers.len() || order.len() != fingers.len() + objects.len() {
+        out_f.clear();
+        out_f.resize(fingers.len(), Frame::default());
     }
-    if let Some((refs, _)) = refs {
-        moved = moved || refs.len() != out.len();
+    if out_o.len() != objects.len() || order.len() != fingers.len() + objects.len() {
+        out_o.clear();
+        out_o.resize(objects.len(), Frame::default());
+    }
+    let check = refs.is_some();
+    let (ref_f, ref_o, limit2) = refs.map_or((&[][..], &[][..], 0.0), |r| {
+        (r.fingers, r.objects, r.limit2)
+    });
+    let mut moved = !check;
+    for &slot in order {
+        let (fr, r0) = match slot {
+            Slot::Finger(i) => {
+                let (i, e) = (i as usize, &fingers[i as usize]);
+                out_f[i] = frame(e.handle, Some(e.local), bodies, colliders, dt, alpha);
+                (&out_f[i], ref_f.get(i))
+            }
+            Slot::Object(i) => {
+                let (i, e) = (i as usize, &objects[i as usize]);
+                out_o[i] = frame(e.handle, None, bodies, colliders, dt, alpha);
+                (&out_o[i], ref_o.get(i))
+            }
+        };
+        if check && !moved {
+            moved = r0.is_none_or(|&r0| fr.moved_from(r0, limit2));
+        }
+    }
+    if let Some(r) = refs {
+        moved = moved || r.fingers.len() != fingers.len() || r.objects.len() != objects.len();
     }
     moved
 }
