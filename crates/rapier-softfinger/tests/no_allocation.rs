@@ -1,6 +1,6 @@
 //! Checks that the plugin allocates nothing per step once a grasp is in its
 //! steady state: a counting global allocator around `begin_step` and
-//! `end_step` (Rapier's own step is not counted).
+//! `end_step` on the test's thread (Rapier's own step is not counted).
 //!
 //! One allocation is Rapier's, not the plugin's: every step takes Rapier's
 //! list of modified bodies and leaves an empty one, which grows again on the
@@ -11,17 +11,32 @@
 use rapier_softfinger::prelude::*;
 use rapier_softfinger::rapier::prelude::*;
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
 
-static COUNTING: AtomicBool = AtomicBool::new(false);
+thread_local! {
+    /// Set on the test's own thread around the plugin's calls: the test
+    /// harness's threads allocate at times of their own (its main thread
+    /// while it books the test thread it has just started), and those are
+    /// not the plugin's.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+fn counting() -> bool {
+    COUNTING.try_with(Cell::get).unwrap_or(false)
+}
+
+fn set_counting(on: bool) {
+    COUNTING.with(|c| c.set(on));
+}
 
 // SAFETY: defers to the system allocator; only counts.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if COUNTING.load(Ordering::Relaxed) {
+        if counting() {
             ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
         }
         unsafe { System.alloc(layout) }
@@ -30,7 +45,7 @@ unsafe impl GlobalAlloc for Counting {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        if COUNTING.load(Ordering::Relaxed) {
+        if counting() {
             ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
         }
         unsafe { System.realloc(ptr, layout, new_size) }
@@ -76,7 +91,7 @@ fn the_plugin_allocates_nothing_per_step_in_steady_state() {
     }
     let handles: Vec<RigidBodyHandle> = w.bodies.iter().map(|(h, _)| h).collect();
     let step = |w: &mut PhysicsWorld, soft: &mut SoftFingerPipeline, count: bool| {
-        COUNTING.store(count, Ordering::Relaxed);
+        set_counting(count);
         soft.begin_step(
             &w.integration_parameters,
             &mut w.islands,
@@ -84,14 +99,14 @@ fn the_plugin_allocates_nothing_per_step_in_steady_state() {
             &w.colliders,
             &(),
         );
-        COUNTING.store(false, Ordering::Relaxed);
+        set_counting(false);
         w.step_with_events(&soft.hooks(&()), &());
         for &h in &handles {
             let _ = w.bodies.get_mut(h);
         }
-        COUNTING.store(count, Ordering::Relaxed);
+        set_counting(count);
         soft.end_step(&mut w.bodies);
-        COUNTING.store(false, Ordering::Relaxed);
+        set_counting(false);
     };
     // Warm-up: contacts start, buffers grow to their working size.
     for _ in 0..50 {
