@@ -96,6 +96,15 @@
 //! keeps the pairs out of Rapier altogether, with a collision-group bit: it is
 //! faster, but exact only under the conditions its docs state.
 //!
+//! # Speed
+//!
+//! Each step reads every registered collider and its body once from Rapier's
+//! sets, in arena order (the order they lie in memory). Those reads go through
+//! Rapier's getters, which inline into the plugin only with link-time
+//! optimisation: the `softgrasp` workspace builds its release profile with
+//! `lto = "fat"` and `codegen-units = 1`, and its measured figures (README,
+//! section Performance) assume the same in the embedding application.
+//!
 //! # Features
 //!
 //! - `f32` (default): on `rapier2d`; `f64`: on `rapier2d-f64` (wins when both
