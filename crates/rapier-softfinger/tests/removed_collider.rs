@@ -78,15 +78,30 @@ impl Rig {
     fn step(&mut self) {
         self.soft.step_world(&mut self.world, &(), &());
     }
+
+    /// Removes a collider from Rapier's set, leaving the plugin unaware.
+    fn remove_from_rapier(&mut self, co: ColliderHandle) {
+        self.world.colliders.remove(
+            co,
+            &mut self.world.islands,
+            &mut self.world.bodies,
+            &mut self.world.soft_bodies,
+            false,
+        );
+    }
+}
+
+/// The reference: one finger on the right, one step.
+fn lone_contact() -> ContactReport {
+    let mut lone = Rig::new();
+    let finger = lone.add_finger();
+    lone.step();
+    *lone.soft.report(finger, lone.object).expect("contact")
 }
 
 #[test]
 fn a_finger_in_a_reused_slot_gets_the_contact_of_a_lone_finger() {
-    // The reference: one finger, one step.
-    let mut lone = Rig::new();
-    let lone_finger = lone.add_finger();
-    lone.step();
-    let expected = *lone.soft.report(lone_finger, lone.object).expect("contact");
+    let expected = lone_contact();
 
     let mut rig = Rig::new();
     let old = rig.add_finger();
@@ -94,13 +109,7 @@ fn a_finger_in_a_reused_slot_gets_the_contact_of_a_lone_finger() {
     assert!(rig.soft.report(old, rig.object).is_some());
 
     // Removed from Rapier only: the plugin finds the collider gone and ends the contact.
-    rig.world.colliders.remove(
-        old,
-        &mut rig.world.islands,
-        &mut rig.world.bodies,
-        &mut rig.world.soft_bodies,
-        false,
-    );
+    rig.remove_from_rapier(old);
     rig.step();
     assert!(rig.soft.report(old, rig.object).is_none());
     assert!(rig.soft.events().contains(&ContactEvent::Ended {
@@ -120,10 +129,7 @@ fn a_finger_in_a_reused_slot_gets_the_contact_of_a_lone_finger() {
 
 #[test]
 fn a_stale_finger_stays_out_when_the_finger_count_is_unchanged() {
-    let mut lone = Rig::new();
-    let lone_finger = lone.add_finger();
-    lone.step();
-    let expected = *lone.soft.report(lone_finger, lone.object).expect("contact");
+    let expected = lone_contact();
 
     // Two fingers, both touching.
     let mut rig = Rig::new();
@@ -136,13 +142,7 @@ fn a_stale_finger_stays_out_when_the_finger_count_is_unchanged() {
     // In one go: the right finger leaves Rapier (not the plugin), the left one leaves the
     // plugin (not Rapier), and a new finger takes the right one's arena slot. Two fingers are
     // registered as before, the stale one among them.
-    rig.world.colliders.remove(
-        old,
-        &mut rig.world.islands,
-        &mut rig.world.bodies,
-        &mut rig.world.soft_bodies,
-        false,
-    );
+    rig.remove_from_rapier(old);
     assert!(
         rig.soft
             .remove_finger(left, &mut rig.world.colliders)
