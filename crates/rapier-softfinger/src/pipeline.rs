@@ -1369,14 +1369,16 @@ fn gather(
     alpha: f64,
     refs: Option<References>,
 ) -> bool {
-    // Every slot is written below when `order` lists each collider once (it
-    // is rebuilt with the roles); the reset covers a mismatch all the same.
+    // `order` lists each collider once unless a stale registration shares an
+    // arena slot with a newer one; then the stale one has no slot in `order`
+    // and must read as missing, not keep last step's frame.
+    let complete = order.len() == fingers.len() + objects.len();
     let (out_f, out_o) = (&mut scratch.fingers, &mut scratch.objects);
-    if out_f.len() != fingers.len() || order.len() != fingers.len() + objects.len() {
+    if !complete || out_f.len() != fingers.len() {
         out_f.clear();
         out_f.resize(fingers.len(), Frame::default());
     }
-    if out_o.len() != objects.len() || order.len() != fingers.len() + objects.len() {
+    if !complete || out_o.len() != objects.len() {
         out_o.clear();
         out_o.resize(objects.len(), Frame::default());
     }
