@@ -1391,12 +1391,20 @@ fn gather(
         let (fr, r0) = match slot {
             Slot::Finger(i) => {
                 let (i, e) = (i as usize, &fingers[i as usize]);
-                out_f[i] = frame(e.handle, Some(e.local), bodies, colliders, dt, alpha);
+                frame(
+                    &mut out_f[i],
+                    e.handle,
+                    Some(e.local),
+                    bodies,
+                    colliders,
+                    dt,
+                    alpha,
+                );
                 (&out_f[i], ref_f.get(i))
             }
             Slot::Object(i) => {
                 let (i, e) = (i as usize, &objects[i as usize]);
-                out_o[i] = frame(e.handle, None, bodies, colliders, dt, alpha);
+                frame(&mut out_o[i], e.handle, None, bodies, colliders, dt, alpha);
                 (&out_o[i], ref_o.get(i))
             }
         };
@@ -1410,30 +1418,29 @@ fn gather(
     moved
 }
 
-/// One collider's [`Frame`] (see [`gather`]).
+/// One collider's [`Frame`] (see [`gather`]), written in place: the frame
+/// is built in its slot, not returned and copied.
 #[inline]
 fn frame(
+    out: &mut Frame,
     h: ColliderHandle,
     local: Option<(f64, f64)>,
     bodies: &RigidBodySet,
     colliders: &ColliderSet,
     dt: f64,
     alpha: f64,
-) -> Frame {
+) {
     let Some(co) = colliders
         .get(h)
         .filter(|c| c.is_enabled() && !c.is_sensor())
     else {
-        return Frame::default();
+        *out = Frame::default();
+        return;
     };
     let handle = co.parent();
     let body = handle.and_then(|p| bodies.get(p));
     // Rapier keeps rotations unit to the precision of its `Real`.
     let unit = |q: Rotation| (f(q.re), f(q.im));
-    let flagged = co
-        .active_hooks()
-        .contains(ActiveHooks::FILTER_CONTACT_PAIRS);
-    let (solver_groups, types) = (co.solver_groups(), co.active_collision_types());
     let ty = body.map_or(RigidBodyType::Fixed, |b| b.body_type());
     // A fixed body needs its pose only.
     let (pose, bpose) = if ty == RigidBodyType::Fixed {
@@ -1444,48 +1451,56 @@ fn frame(
     } else {
         collider_pose(co, body, dt, alpha)
     };
-    let rot = match local {
+    out.rot = match local {
         Some((lc, ls)) => {
             let (bc, bs) = unit(bpose.unwrap_or(pose).rotation);
             (bc * lc - bs * ls, bs * lc + bc * ls)
         }
         None => unit(pose.rotation),
     };
+    out.translation = pose.translation;
+    out.solver_groups = co.solver_groups();
+    out.types = co.active_collision_types();
+    out.ty = ty;
     let mut bits = Frame::OK;
-    if flagged {
+    if co
+        .active_hooks()
+        .contains(ActiveHooks::FILTER_CONTACT_PAIRS)
+    {
         bits |= Frame::FLAGGED;
     }
-    let mut fr = Frame {
-        rot,
-        translation: pose.translation,
-        solver_groups,
-        types,
-        ty,
-        ..Frame::default()
+    out.body = match handle {
+        Some(h) => {
+            bits |= Frame::HAS_BODY;
+            h.into_raw_parts()
+        }
+        None => (0, 0),
     };
-    if let Some(h) = handle {
-        bits |= Frame::HAS_BODY;
-        fr.body = h.into_raw_parts();
-    }
     // The centre of mass, masses and sleep state matter for moving bodies
     // only (the contacts load and wake dynamic bodies alone).
-    if let (Some(b), false) = (body, ty == RigidBodyType::Fixed) {
-        if moving(b) {
-            bits |= Frame::MOVING;
+    match (body, ty == RigidBodyType::Fixed) {
+        (Some(b), false) => {
+            if moving(b) {
+                bits |= Frame::MOVING;
+            }
+            if b.activation().time_since_can_sleep > 0.0 {
+                bits |= Frame::SLEEP_CLOCK;
+            }
+            let mp = b.mass_properties();
+            out.com = match (alpha == 0.0, bpose) {
+                (false, Some(bp)) => bp.transform_point(mp.local_mprops.local_com),
+                _ => mp.world_com,
+            };
+            out.inv_m = mp.effective_inv_mass.x.max(mp.effective_inv_mass.y);
+            out.inv_i_world = mp.effective_world_inv_inertia;
         }
-        if b.activation().time_since_can_sleep > 0.0 {
-            bits |= Frame::SLEEP_CLOCK;
+        _ => {
+            out.com = Vector::ZERO;
+            out.inv_m = 0.0;
+            out.inv_i_world = 0.0;
         }
-        let mp = b.mass_properties();
-        fr.com = match (alpha == 0.0, bpose) {
-            (false, Some(bp)) => bp.transform_point(mp.local_mprops.local_com),
-            _ => mp.world_com,
-        };
-        fr.inv_m = mp.effective_inv_mass.x.max(mp.effective_inv_mass.y);
-        fr.inv_i_world = mp.effective_world_inv_inertia;
     }
-    fr.bits = bits;
-    fr
+    out.bits = bits;
 }
 
 /// Integration parameters for one of `k` equal parts of a step.
