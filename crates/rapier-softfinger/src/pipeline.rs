@@ -300,9 +300,11 @@ impl Frame {
     /// Whether the collider has moved by more than √`limit2` from `r0`, its
     /// position when the neighbour list was built. A collider that appears or
     /// disappears (NaN on one side) also counts as moved.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must count as moved: one comparison
     fn moved_from(&self, r0: Vec2, limit2: f64) -> bool {
         let d = self.centre() - r0;
-        (d.dot(d) > limit2 || d.dot(d).is_nan()) && (self.ok() || r0.is_finite())
+        // Not within the limit: farther, or NaN.
+        !(d.dot(d) <= limit2) && (self.ok() || r0.is_finite())
     }
 }
 
@@ -1185,12 +1187,8 @@ impl SoftFingerPipeline {
             // The report and state are written where they go, not returned.
             let outcome = match old {
                 Some(k) => {
-                    let prev = (self.reports[k].force, self.states[k]);
-                    let (reports, states) = (&mut self.reports, &mut self.states);
-                    ctx.evaluate(pair, Some(prev), &mut scratch, |rep, st| {
-                        reports[k] = rep;
-                        states[k] = st;
-                    })
+                    let slot = (&mut self.reports[k], &mut self.states[k]);
+                    ctx.evaluate(pair, Some(slot), &mut scratch, |_, _| {})
                 }
                 None => {
                     let (events, additions) = (&mut self.events, &mut additions);
@@ -1653,15 +1651,17 @@ fn collider_pose(
 }
 
 impl EvalContext<'_> {
-    /// One pair: `old` is the force of its last report and its state, if it
-    /// was in contact; when it touches, the new report and state go to `emit`.
+    /// One pair: `old` is its last report and its state, if it was in
+    /// contact; when it touches, the new report and state are written there
+    /// (in place), or go to `emit` for a new contact.
     fn evaluate(
         &self,
         (fi, oi): (u32, u32),
-        old: Option<(Vector, ContactDyn)>,
+        slot: Option<(&mut ContactReport, &mut ContactDyn)>,
         scratch: &mut Scratch,
         emit: impl FnOnce(ContactReport, ContactDyn),
     ) -> Outcome {
+        let old = slot.as_ref().map(|(rep, st)| (rep.force, **st));
         let fe = &self.fingers[fi as usize];
         let oe = &self.objects[oi as usize];
         let ff = &self.finger_frames[fi as usize];
@@ -1887,7 +1887,13 @@ impl EvalContext<'_> {
             reshear: false,
             dead: false,
         };
-        emit(report, state);
+        match slot {
+            Some((rep, st)) => {
+                *rep = report;
+                *st = state;
+            }
+            None => emit(report, state),
+        }
         Outcome::Touching(omega2)
     }
 }
