@@ -134,6 +134,7 @@ impl Outline {
     /// The contact of a finger centre `c` \[mm\] with the outline: the closest
     /// point when `c` is outside, the foot on the nearest edge when inside.
     #[must_use]
+    #[inline(always)]
     pub fn touch(&self, c: Vec2) -> Touch {
         match self.cuboid {
             Some((hx, hy)) => self.touch_cuboid(c, hx, hy),
@@ -215,8 +216,12 @@ impl Outline {
         }
     }
 
-    /// [`Self::touch`] for a cuboid of half extents (hx, hy) \[mm\].
+    /// [`Self::touch`] for a cuboid of half extents (hx, hy) \[mm\]. Its
+    /// vertices and perimeter coordinates come from (hx, hy), not from the
+    /// heap arrays: bit for bit the same numbers (see [`cuboid_corners`]),
+    /// without a memory access per contact.
     fn touch_cuboid(&self, c: Vec2, hx: f64, hy: f64) -> Touch {
+        let (vertices, starts) = cuboid_corners(hx, hy);
         let (dx, dy) = (c.x.abs() - hx, c.y.abs() - hy);
         // Edge k and the foot of c on it; s grows along t = k × n.
         let edge = |k: usize| -> (Feature, Vec2, Vec2, f64) {
@@ -225,25 +230,25 @@ impl Outline {
                     Feature::Edge(0),
                     Vec2::new(hx, c.y.clamp(-hy, hy)),
                     Vec2::new(-1.0, 0.0),
-                    self.starts[0] + c.y.clamp(-hy, hy) + hy,
+                    starts[0] + c.y.clamp(-hy, hy) + hy,
                 ),
                 1 => (
                     Feature::Edge(1),
                     Vec2::new(c.x.clamp(-hx, hx), hy),
                     Vec2::new(0.0, -1.0),
-                    self.starts[1] + hx - c.x.clamp(-hx, hx),
+                    starts[1] + hx - c.x.clamp(-hx, hx),
                 ),
                 2 => (
                     Feature::Edge(2),
                     Vec2::new(-hx, c.y.clamp(-hy, hy)),
                     Vec2::new(1.0, 0.0),
-                    self.starts[2] + hy - c.y.clamp(-hy, hy),
+                    starts[2] + hy - c.y.clamp(-hy, hy),
                 ),
                 _ => (
                     Feature::Edge(3),
                     Vec2::new(c.x.clamp(-hx, hx), -hy),
                     Vec2::new(0.0, 1.0),
-                    self.starts[3] + c.x.clamp(-hx, hx) + hx,
+                    starts[3] + c.x.clamp(-hx, hx) + hx,
                 ),
             }
         };
@@ -256,14 +261,14 @@ impl Outline {
                 (false, true) => 2,
                 (false, false) => 3,
             };
-            let point = self.vertices[k];
+            let point = vertices[k];
             let dist = (dx * dx + dy * dy).sqrt();
             return Touch {
                 feature: Feature::Vertex(k),
                 point,
                 direction: (point - c) * (1.0 / dist),
                 r_a: dist,
-                s: self.starts[k],
+                s: starts[k],
             };
         } else if dx > 0.0 || (dy <= 0.0 && dx >= dy) {
             (x_face, dx)
@@ -281,6 +286,27 @@ impl Outline {
     }
 }
 
+/// A cuboid outline's vertices and the perimeter coordinates where its edges
+/// start \[mm\], from its half extents: what [`Outline::new`] computes from
+/// the vertices (hx, −hy), (hx, hy), (−hx, hy), (−hx, −hy), to the bit. Each
+/// edge vector has one zero component and the other is ±2h exactly (h + h),
+/// its length √((2h)²) is 2h exactly (the square root of a rounded square
+/// returns the number), and the starts are the same sums in the same order.
+#[inline]
+fn cuboid_corners(hx: f64, hy: f64) -> ([Vec2; 4], [f64; 4]) {
+    let (lx, ly) = (hx + hx, hy + hy);
+    let s2 = ly + lx;
+    (
+        [
+            Vec2::new(hx, -hy),
+            Vec2::new(hx, hy),
+            Vec2::new(-hx, hy),
+            Vec2::new(-hx, -hy),
+        ],
+        [0.0, ly, s2, s2 + ly],
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -288,6 +314,30 @@ mod tests {
     fn square() -> Outline {
         let v = |x, y| Vec2::new(x, y);
         Outline::new(vec![v(1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0), v(-1.0, -1.0)]).unwrap()
+    }
+
+    #[test]
+    fn cuboid_corners_equal_the_outline_arrays_bit_for_bit() {
+        // Half extents over many magnitudes and mantissas (a fixed LCG, so
+        // the test is the same every run).
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            x = x.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+            let m = 1.0 + (x >> 11) as f64 / (1u64 << 53) as f64;
+            let e = ((x >> 3) % 40) as i32 - 20;
+            m * 2f64.powi(e)
+        };
+        for _ in 0..10_000 {
+            let (hx, hy) = (next(), next());
+            let v = |x, y| Vec2::new(x, y);
+            let o = Outline::new(vec![v(hx, -hy), v(hx, hy), v(-hx, hy), v(-hx, -hy)]).unwrap();
+            assert_eq!(o.cuboid, Some((hx, hy)));
+            let (vertices, starts) = cuboid_corners(hx, hy);
+            assert_eq!(&vertices[..], o.vertices());
+            for (k, (a, b)) in starts.iter().zip(&o.starts).enumerate() {
+                assert_eq!(a.to_bits(), b.to_bits(), "hx {hx} hy {hy} k {k}");
+            }
+        }
     }
 
     #[test]

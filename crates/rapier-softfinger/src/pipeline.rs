@@ -190,12 +190,23 @@ struct Role {
     index: u32,
 }
 
-/// A registered collider in [`SoftFingerPipeline::gather_order`]: a finger
-/// or an object, by its index.
+/// A finger or an object, by its index.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Slot {
     Finger(u32),
     Object(u32),
+}
+
+/// A registered collider in [`SoftFingerPipeline::gather_order`], with the
+/// little the gather needs of its entry copied in (32 bytes), so that the
+/// gather reads no finger or object entry: those are read once per step, by
+/// the contacts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct GatherItem {
+    handle: ColliderHandle,
+    /// cos and sin of a finger's local rotation; (1, 0) for an object.
+    local: (f64, f64),
+    slot: Slot,
 }
 
 /// What a step needs of a finger's or an object's collider and body, gathered
@@ -387,7 +398,7 @@ pub struct SoftFingerPipeline {
     /// stores colliders, and usually their bodies, in memory): the order
     /// frames are gathered in. Rebuilt with the roles.
     #[cfg_attr(feature = "serde-serialize", serde(skip))]
-    gather_order: Vec<Slot>,
+    gather_order: Vec<GatherItem>,
     /// The roles (and contact indices) must be rebuilt before use.
     #[cfg_attr(feature = "serde-serialize", serde(skip))]
     roles_dirty: bool,
@@ -632,10 +643,19 @@ impl SoftFingerPipeline {
             }
         }
         self.gather_order.clear();
+        let (fingers, objects) = (&self.fingers, &self.objects);
         self.gather_order
             .extend(self.roles.iter().filter_map(|r| match r.kind {
-                1 => Some(Slot::Finger(r.index)),
-                2 => Some(Slot::Object(r.index)),
+                1 => Some(GatherItem {
+                    handle: fingers[r.index as usize].handle,
+                    local: fingers[r.index as usize].local,
+                    slot: Slot::Finger(r.index),
+                }),
+                2 => Some(GatherItem {
+                    handle: objects[r.index as usize].handle,
+                    local: (1.0, 0.0),
+                    slot: Slot::Object(r.index),
+                }),
                 _ => None,
             }));
         // Contacts refer to fingers and objects by index: renumber, drop the
@@ -1126,7 +1146,7 @@ impl SoftFingerPipeline {
         let moved = gather(
             &mut scratch,
             &self.gather_order,
-            (&self.fingers, &self.objects),
+            (self.fingers.len(), self.objects.len()),
             (bodies, colliders),
             dt,
             alpha,
@@ -1360,8 +1380,8 @@ struct References<'a> {
 /// colliders changed; without, returns true.
 fn gather(
     scratch: &mut Scratch,
-    order: &[Slot],
-    (fingers, objects): (&[FingerEntry], &[ObjectEntry]),
+    order: &[GatherItem],
+    (fingers, objects): (usize, usize),
     (bodies, colliders): (&RigidBodySet, &ColliderSet),
     dt: f64,
     alpha: f64,
@@ -1370,29 +1390,30 @@ fn gather(
     // `order` lists each collider once unless a stale registration shares an
     // arena slot with a newer one; then the stale one has no slot in `order`
     // and must read as missing, not keep last step's frame.
-    let complete = order.len() == fingers.len() + objects.len();
+    let complete = order.len() == fingers + objects;
     let (out_f, out_o) = (&mut scratch.fingers, &mut scratch.objects);
-    if !complete || out_f.len() != fingers.len() {
+    if !complete || out_f.len() != fingers {
         out_f.clear();
-        out_f.resize(fingers.len(), Frame::default());
+        out_f.resize(fingers, Frame::default());
     }
-    if !complete || out_o.len() != objects.len() {
+    if !complete || out_o.len() != objects {
         out_o.clear();
-        out_o.resize(objects.len(), Frame::default());
+        out_o.resize(objects, Frame::default());
     }
     let check = refs.is_some();
     let (ref_f, ref_o, limit2) = refs.map_or((&[][..], &[][..], 0.0), |r| {
         (r.fingers, r.objects, r.limit2)
     });
     let mut moved = !check;
-    for &slot in order {
-        let (fr, r0) = match slot {
+    for item in order {
+        let (fr, r0) = match item.slot {
             Slot::Finger(i) => {
-                let (i, e) = (i as usize, &fingers[i as usize]);
+                let i = i as usize;
+                let out = &mut out_f[i];
                 frame(
-                    &mut out_f[i],
-                    e.handle,
-                    Some(e.local),
+                    out,
+                    item.handle,
+                    Some(item.local),
                     bodies,
                     colliders,
                     dt,
@@ -1401,8 +1422,16 @@ fn gather(
                 (&out_f[i], ref_f.get(i))
             }
             Slot::Object(i) => {
-                let (i, e) = (i as usize, &objects[i as usize]);
-                frame(&mut out_o[i], e.handle, None, bodies, colliders, dt, alpha);
+                let i = i as usize;
+                frame(
+                    &mut out_o[i],
+                    item.handle,
+                    None,
+                    bodies,
+                    colliders,
+                    dt,
+                    alpha,
+                );
                 (&out_o[i], ref_o.get(i))
             }
         };
@@ -1411,14 +1440,14 @@ fn gather(
         }
     }
     if let Some(r) = refs {
-        moved = moved || r.fingers.len() != fingers.len() || r.objects.len() != objects.len();
+        moved = moved || r.fingers.len() != fingers || r.objects.len() != objects;
     }
     moved
 }
 
 /// One collider's [`Frame`] (see [`gather`]), written in place: the frame
 /// is built in its slot, not returned and copied.
-#[inline]
+#[inline(always)]
 fn frame(
     out: &mut Frame,
     h: ColliderHandle,
@@ -1567,6 +1596,7 @@ struct EvalContext<'a> {
 
 /// Adds a load to a body's entry of this step, creating it on first touch;
 /// returns the body's accumulated ω² (an entry per body keeps it).
+#[inline(always)]
 fn add_load(
     scratch: &mut Scratch,
     stamp: u32,
