@@ -99,11 +99,18 @@
 //! # Speed
 //!
 //! Each step reads every registered collider and its body once from Rapier's
-//! sets, in arena order (the order they lie in memory). Those reads go through
-//! Rapier's getters, which inline into the plugin only with link-time
-//! optimisation: the `softgrasp` workspace builds its release profile with
-//! `lto = "fat"` and `codegen-units = 1`, and its measured figures (README,
-//! section Performance) assume the same in the embedding application.
+//! sets. A collider is read when the first of its contacts (or neighbour
+//! pairs) is evaluated, so that the contact finds it still in the cache; the
+//! colliders no pair needed are read after the contacts, in arena order (the
+//! order they lie in memory). If any collider moved far enough to make the
+//! neighbour list stale, the list is rebuilt then and the pairs it gained are
+//! evaluated in the same step. After a registration, all colliders are read
+//! first, in arena order, and the list is built before the contacts.
+//!
+//! These reads go through Rapier's getters, which inline into the plugin only
+//! with link-time optimisation: the `softgrasp` workspace builds its release
+//! profile with `lto = "fat"` and `codegen-units = 1`, and its measured figures
+//! (README, section Performance) assume the same in the embedding application.
 //!
 //! # Features
 //!

@@ -341,6 +341,11 @@ impl Default for Frame {
 struct Scratch {
     fingers: Vec<Frame>,
     objects: Vec<Frame>,
+    /// The stamp of the step each frame was last computed in.
+    seen_fingers: Vec<u32>,
+    seen_objects: Vec<u32>,
+    /// The neighbour list before a rebuild in the walk (see `begin_step`).
+    old_neighbours: Vec<(u32, u32)>,
     loads: Vec<Load>,
     wakes: Vec<(RigidBodyHandle, bool)>,
     additions: Vec<(ContactReport, ContactDyn)>,
@@ -1138,42 +1143,72 @@ impl SoftFingerPipeline {
         // The neighbour list's staleness test runs as the frames are gathered.
         let skin = self.skin();
         let limit2 = 0.25 * skin * skin;
-        let refs = self.neighbours_valid.then_some(References {
-            fingers: &self.ref_fingers,
-            objects: &self.ref_objects,
-            limit2,
-        });
-        let moved = gather(
-            &mut scratch,
-            &self.gather_order,
-            (self.fingers.len(), self.objects.len()),
-            (bodies, colliders),
-            dt,
-            alpha,
-            refs,
-        );
-        self.update_neighbours(&mut scratch, moved);
+        let (nf, no) = (self.fingers.len(), self.objects.len());
+        let stamp = self.stamp;
+        // With a valid neighbour list, each frame is computed when a contact
+        // first needs it, while the contacts are walked (then it is still in
+        // the cache when the contact reads it), and the frames no contact
+        // needed are gathered after the walk. Only then is it known whether
+        // the list went stale; if so it is rebuilt and the pairs it gained are
+        // evaluated (see `lazy` below). Otherwise all frames are gathered
+        // first and the list is rebuilt before the walk.
+        let lazy = self.neighbours_valid
+            && self.gather_order.len() == nf + no
+            && self.ref_fingers.len() == nf
+            && self.ref_objects.len() == no
+            && scratch.fingers.len() == nf
+            && scratch.objects.len() == no;
+        if lazy {
+            scratch.seen_fingers.resize(nf, 0);
+            scratch.seen_objects.resize(no, 0);
+        } else {
+            let refs = self.neighbours_valid.then_some(References {
+                fingers: &self.ref_fingers,
+                objects: &self.ref_objects,
+                limit2,
+            });
+            let moved = gather(
+                &mut scratch,
+                &self.gather_order,
+                (nf, no),
+                (bodies, colliders),
+                dt,
+                alpha,
+                refs,
+            );
+            self.update_neighbours(&mut scratch, moved);
+            scratch.seen_fingers.clear();
+            scratch.seen_fingers.resize(nf, stamp);
+            scratch.seen_objects.clear();
+            scratch.seen_objects.resize(no, stamp);
+        }
+        let mut moved = false;
         scratch.loads.clear();
         scratch.wakes.clear();
         scratch.additions.clear();
-        let stamp = self.stamp;
-        let finger_frames = std::mem::take(&mut scratch.fingers);
-        let object_frames = std::mem::take(&mut scratch.objects);
-        let ctx = EvalContext {
-            finger_frames: &finger_frames,
-            object_frames: &object_frames,
-            fingers: &self.fingers,
-            objects: &self.objects,
-            presets: &self.presets,
-            mm: self.mm_per_unit(),
-            inv_mm: 1.0 / self.mm_per_unit(),
-            meters_per_unit: mpu,
-            inv_meters_per_unit: 1.0 / mpu,
-            bodies,
-            colliders,
-            user_hooks,
-            stamp,
-        };
+        let mut finger_frames = std::mem::take(&mut scratch.fingers);
+        let mut object_frames = std::mem::take(&mut scratch.objects);
+        let mut seen_fingers = std::mem::take(&mut scratch.seen_fingers);
+        let mut seen_objects = std::mem::take(&mut scratch.seen_objects);
+        // Borrows the entries field by field, beside the mutable contacts.
+        macro_rules! eval_context {
+            () => {
+                EvalContext {
+                    fingers: &self.fingers,
+                    objects: &self.objects,
+                    presets: &self.presets,
+                    mm: self.mm_per_unit(),
+                    inv_mm: 1.0 / self.mm_per_unit(),
+                    meters_per_unit: mpu,
+                    inv_meters_per_unit: 1.0 / mpu,
+                    bodies,
+                    colliders,
+                    user_hooks,
+                    stamp,
+                }
+            };
+        }
+        let ctx = eval_context!();
         let mut omega_max2 = 0.0f64;
         // Walk the neighbour list and the contacts together: both are in
         // (finger, object) order, and every contact is a neighbour pair unless
@@ -1204,15 +1239,29 @@ impl SoftFingerPipeline {
                     (b, Some(j - 1))
                 }
             };
+            let (fi, oi) = (pair.0 as usize, pair.1 as usize);
+            if seen_fingers[fi] != stamp {
+                seen_fingers[fi] = stamp;
+                let (fr, e) = (&mut finger_frames[fi], &self.fingers[fi]);
+                frame(fr, e.handle, Some(e.local), bodies, colliders, dt, alpha);
+                moved |= fr.moved_from(self.ref_fingers[fi], limit2);
+            }
+            if seen_objects[oi] != stamp {
+                seen_objects[oi] = stamp;
+                let (fr, e) = (&mut object_frames[oi], &self.objects[oi]);
+                frame(fr, e.handle, None, bodies, colliders, dt, alpha);
+                moved |= fr.moved_from(self.ref_objects[oi], limit2);
+            }
+            let frames = (&finger_frames[fi], &object_frames[oi]);
             // The report and state are written where they go, not returned.
             let outcome = match old {
                 Some(k) => {
                     let slot = (&mut self.reports[k], &mut self.states[k]);
-                    ctx.evaluate(pair, Some(slot), &mut scratch, |_, _| {})
+                    ctx.evaluate(pair, frames, Some(slot), &mut scratch, |_, _| {})
                 }
                 None => {
                     let (events, additions) = (&mut self.events, &mut additions);
-                    ctx.evaluate(pair, None, &mut scratch, |rep, st| {
+                    ctx.evaluate(pair, frames, None, &mut scratch, |rep, st| {
                         events.push(ContactEvent::Started {
                             finger: rep.finger,
                             object: rep.object,
@@ -1242,10 +1291,85 @@ impl SoftFingerPipeline {
                 }
             }
         }
-        self.omega_max = omega_max2.sqrt();
-        scratch.additions = additions;
+        if lazy {
+            // The frames no contact needed, in arena order.
+            for item in &self.gather_order {
+                let (fr, r0) = match item.slot {
+                    Slot::Finger(i) if seen_fingers[i as usize] != stamp => {
+                        let fr = &mut finger_frames[i as usize];
+                        frame(
+                            fr,
+                            item.handle,
+                            Some(item.local),
+                            bodies,
+                            colliders,
+                            dt,
+                            alpha,
+                        );
+                        (&*fr, self.ref_fingers[i as usize])
+                    }
+                    Slot::Object(i) if seen_objects[i as usize] != stamp => {
+                        let fr = &mut object_frames[i as usize];
+                        frame(fr, item.handle, None, bodies, colliders, dt, alpha);
+                        (&*fr, self.ref_objects[i as usize])
+                    }
+                    _ => continue,
+                };
+                moved |= fr.moved_from(r0, limit2);
+            }
+        }
+        if lazy && moved {
+            // The list went stale during this step: rebuild it from this
+            // step's frames and evaluate the pairs it gained, those neither in
+            // the old list nor contacts already (the walk evaluated both; a
+            // contact is always a pair of the old list, so the second test
+            // only guards against starting a contact twice).
+            std::mem::swap(&mut self.neighbours, &mut scratch.old_neighbours);
+            scratch.fingers = finger_frames;
+            scratch.objects = object_frames;
+            self.update_neighbours(&mut scratch, true);
+            finger_frames = std::mem::take(&mut scratch.fingers);
+            object_frames = std::mem::take(&mut scratch.objects);
+            let old_list = std::mem::take(&mut scratch.old_neighbours);
+            let ctx = eval_context!();
+            let states = &self.states;
+            let (mut a, mut b) = (0usize, 0usize);
+            for &pair in &self.neighbours {
+                while old_list.get(a).is_some_and(|&q| q < pair) {
+                    a += 1;
+                }
+                while states.get(b).is_some_and(|s| (s.fi, s.oi) < pair) {
+                    b += 1;
+                }
+                if old_list.get(a) == Some(&pair)
+                    || states.get(b).is_some_and(|s| (s.fi, s.oi) == pair)
+                {
+                    continue;
+                }
+                let frames = (
+                    &finger_frames[pair.0 as usize],
+                    &object_frames[pair.1 as usize],
+                );
+                let (events, additions) = (&mut self.events, &mut additions);
+                let outcome = ctx.evaluate(pair, frames, None, &mut scratch, |rep, st| {
+                    events.push(ContactEvent::Started {
+                        finger: rep.finger,
+                        object: rep.object,
+                    });
+                    additions.push((rep, st));
+                });
+                if let Outcome::Touching(w2) = outcome {
+                    omega_max2 = omega_max2.max(w2);
+                }
+            }
+            scratch.old_neighbours = old_list;
+        }
         scratch.fingers = finger_frames;
         scratch.objects = object_frames;
+        self.omega_max = omega_max2.sqrt();
+        scratch.additions = additions;
+        scratch.seen_fingers = seen_fingers;
+        scratch.seen_objects = seen_objects;
         if any_dead {
             let mut k = 0;
             for j in 0..self.states.len() {
@@ -1371,8 +1495,10 @@ struct References<'a> {
     limit2: f64,
 }
 
-/// Gathers, once per step, what the contacts need of each registered collider
-/// and its body into `scratch.fingers` and `scratch.objects`, visiting the
+/// Gathers all at once, in the steps that rebuild the neighbour list before
+/// the contacts (see [`SoftFingerPipeline::begin_step`]), what the contacts
+/// need of each registered collider and its body into `scratch.fingers` and
+/// `scratch.objects`, visiting the
 /// colliders in `order`: arena order, so that Rapier's colliders and bodies
 /// are read in one forward pass, the way they lie in memory, instead of one
 /// pass for the fingers and another for the objects. With `refs`, returns
@@ -1579,8 +1705,6 @@ enum Outcome {
 }
 
 struct EvalContext<'a> {
-    finger_frames: &'a [Frame],
-    object_frames: &'a [Frame],
     fingers: &'a [FingerEntry],
     objects: &'a [ObjectEntry],
     presets: &'a [Preset],
@@ -1687,6 +1811,7 @@ impl EvalContext<'_> {
     fn evaluate(
         &self,
         (fi, oi): (u32, u32),
+        (ff, of): (&Frame, &Frame),
         slot: Option<(&mut ContactReport, &mut ContactDyn)>,
         scratch: &mut Scratch,
         emit: impl FnOnce(ContactReport, ContactDyn),
@@ -1694,8 +1819,6 @@ impl EvalContext<'_> {
         let old = slot.as_ref().map(|(rep, st)| (rep.force, **st));
         let fe = &self.fingers[fi as usize];
         let oe = &self.objects[oi as usize];
-        let ff = &self.finger_frames[fi as usize];
-        let of = &self.object_frames[oi as usize];
         if !ff.ok() || !of.ok() || !fe.user_groups.test(oe.user_groups) {
             return Outcome::None;
         }
