@@ -98,11 +98,12 @@
 //!
 //! # Speed
 //!
-//! Each step reads every registered collider and its body once from Rapier's
-//! sets. A collider is read when the first of its contacts (or neighbour
-//! pairs) is evaluated, so that the contact finds it still in the cache; the
-//! colliders no pair needed are read after the contacts, in arena order (the
-//! order they lie in memory). If any collider moved far enough to make the
+//! Each step reads every registered collider and its body from Rapier's sets
+//! once (an object whose pairs lie far apart in the walk over the pairs, more
+//! often). A collider is read when its contacts (or neighbour pairs) are
+//! evaluated, so that the contact finds it still in the cache, and kept in a
+//! local, not stored; the colliders no pair needed are read after the
+//! contacts, in arena order (the order they lie in memory). If any collider moved far enough to make the
 //! neighbour list stale, the list is rebuilt then and the pairs it gained are
 //! evaluated in the same step. After a registration, all colliders are read
 //! first, in arena order, and the list is built before the contacts.

@@ -1146,12 +1146,14 @@ impl SoftFingerPipeline {
         let (nf, no) = (self.fingers.len(), self.objects.len());
         let stamp = self.stamp;
         // With a valid neighbour list, each frame is computed when a contact
-        // first needs it, while the contacts are walked (then it is still in
-        // the cache when the contact reads it), and the frames no contact
-        // needed are gathered after the walk. Only then is it known whether
-        // the list went stale; if so it is rebuilt and the pairs it gained are
-        // evaluated (see `lazy` below). Otherwise all frames are gathered
-        // first and the list is rebuilt before the walk.
+        // needs it, while the contacts are walked (then it is still in the
+        // cache when the contact reads it; an object's again if its pairs lie
+        // far apart in the walk), and the frames no contact needed are
+        // computed after the walk, for the staleness test alone. Only then is
+        // it known whether the list went stale; if so it is rebuilt and the
+        // pairs it gained are evaluated (after the walk, below). Otherwise
+        // (after a registration) all frames are gathered first and the list
+        // is rebuilt before the walk.
         let lazy = self.neighbours_valid
             && self.gather_order.len() == nf + no
             && self.ref_fingers.len() == nf
@@ -1210,6 +1212,14 @@ impl SoftFingerPipeline {
         }
         let ctx = eval_context!();
         let mut omega_max2 = 0.0f64;
+        // Lazy frames live in locals, not in the frames' arrays (which are
+        // then left as they are, to be refilled by a rebuild): the current
+        // finger's, as a finger's pairs are consecutive in the walk, and the
+        // last few objects', as an object's pairs are usually close.
+        let mut finger_at = usize::MAX;
+        let mut finger_fr = Frame::default();
+        let mut recent = [(usize::MAX, Frame::default()); 4];
+        let mut next_recent = 0;
         // Walk the neighbour list and the contacts together: both are in
         // (finger, object) order, and every contact is a neighbour pair unless
         // the list was just rebuilt without it.
@@ -1240,19 +1250,43 @@ impl SoftFingerPipeline {
                 }
             };
             let (fi, oi) = (pair.0 as usize, pair.1 as usize);
-            if seen_fingers[fi] != stamp {
-                seen_fingers[fi] = stamp;
-                let (fr, e) = (&mut finger_frames[fi], &self.fingers[fi]);
-                frame(fr, e.handle, Some(e.local), bodies, colliders, dt, alpha);
-                moved |= fr.moved_from(self.ref_fingers[fi], limit2);
-            }
-            if seen_objects[oi] != stamp {
-                seen_objects[oi] = stamp;
-                let (fr, e) = (&mut object_frames[oi], &self.objects[oi]);
-                frame(fr, e.handle, None, bodies, colliders, dt, alpha);
-                moved |= fr.moved_from(self.ref_objects[oi], limit2);
-            }
-            let frames = (&finger_frames[fi], &object_frames[oi]);
+            let frames = if lazy {
+                if finger_at != fi {
+                    let e = &self.fingers[fi];
+                    frame(
+                        &mut finger_fr,
+                        e.handle,
+                        Some(e.local),
+                        bodies,
+                        colliders,
+                        dt,
+                        alpha,
+                    );
+                    finger_at = fi;
+                    if seen_fingers[fi] != stamp {
+                        seen_fingers[fi] = stamp;
+                        moved |= finger_fr.moved_from(self.ref_fingers[fi], limit2);
+                    }
+                }
+                let k = match recent.iter().position(|c| c.0 == oi) {
+                    Some(k) => k,
+                    None => {
+                        let k = next_recent;
+                        next_recent = (k + 1) % recent.len();
+                        let (e, fr) = (&self.objects[oi], &mut recent[k].1);
+                        frame(fr, e.handle, None, bodies, colliders, dt, alpha);
+                        recent[k].0 = oi;
+                        if seen_objects[oi] != stamp {
+                            seen_objects[oi] = stamp;
+                            moved |= fr.moved_from(self.ref_objects[oi], limit2);
+                        }
+                        k
+                    }
+                };
+                (&finger_fr, &recent[k].1)
+            } else {
+                (&finger_frames[fi], &object_frames[oi])
+            };
             // The report and state are written where they go, not returned.
             let outcome = match old {
                 Some(k) => {
@@ -1294,27 +1328,17 @@ impl SoftFingerPipeline {
         if lazy {
             // The frames no contact needed, in arena order.
             for item in &self.gather_order {
-                let (fr, r0) = match item.slot {
+                let (local, r0) = match item.slot {
                     Slot::Finger(i) if seen_fingers[i as usize] != stamp => {
-                        let fr = &mut finger_frames[i as usize];
-                        frame(
-                            fr,
-                            item.handle,
-                            Some(item.local),
-                            bodies,
-                            colliders,
-                            dt,
-                            alpha,
-                        );
-                        (&*fr, self.ref_fingers[i as usize])
+                        (Some(item.local), self.ref_fingers[i as usize])
                     }
                     Slot::Object(i) if seen_objects[i as usize] != stamp => {
-                        let fr = &mut object_frames[i as usize];
-                        frame(fr, item.handle, None, bodies, colliders, dt, alpha);
-                        (&*fr, self.ref_objects[i as usize])
+                        (None, self.ref_objects[i as usize])
                     }
                     _ => continue,
                 };
+                let mut fr = Frame::default();
+                frame(&mut fr, item.handle, local, bodies, colliders, dt, alpha);
                 moved |= fr.moved_from(r0, limit2);
             }
         }
@@ -1327,6 +1351,16 @@ impl SoftFingerPipeline {
             std::mem::swap(&mut self.neighbours, &mut scratch.old_neighbours);
             scratch.fingers = finger_frames;
             scratch.objects = object_frames;
+            // All frames, for the rebuild and the gained pairs.
+            gather(
+                &mut scratch,
+                &self.gather_order,
+                (nf, no),
+                (bodies, colliders),
+                dt,
+                alpha,
+                None,
+            );
             self.update_neighbours(&mut scratch, true);
             finger_frames = std::mem::take(&mut scratch.fingers);
             object_frames = std::mem::take(&mut scratch.objects);
