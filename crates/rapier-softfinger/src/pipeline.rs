@@ -1157,9 +1157,7 @@ impl SoftFingerPipeline {
         let lazy = self.neighbours_valid
             && self.gather_order.len() == nf + no
             && self.ref_fingers.len() == nf
-            && self.ref_objects.len() == no
-            && scratch.fingers.len() == nf
-            && scratch.objects.len() == no;
+            && self.ref_objects.len() == no;
         if lazy {
             scratch.seen_fingers.resize(nf, 0);
             scratch.seen_objects.resize(no, 0);
