@@ -1463,7 +1463,8 @@ impl SoftFingerPipeline {
 
     /// Rebuilds the neighbour list if it is stale: after a registration, or
     /// when a finger or object has moved by more than half the skin (`moved`,
-    /// from [`gather`]).
+    /// from [`gather`] or from the walk over the pairs in
+    /// [`Self::begin_step`]), from the frames [`gather`] left in `scratch`.
     fn update_neighbours(&mut self, scratch: &mut Scratch, moved: bool) {
         if self.neighbours_valid && !moved {
             return;
@@ -1527,13 +1528,13 @@ struct References<'a> {
     limit2: f64,
 }
 
-/// Gathers all at once, in the steps that rebuild the neighbour list before
-/// the contacts (see [`SoftFingerPipeline::begin_step`]), what the contacts
-/// need of each registered collider and its body into `scratch.fingers` and
-/// `scratch.objects`, visiting the
-/// colliders in `order`: arena order, so that Rapier's colliders and bodies
-/// are read in one forward pass, the way they lie in memory, instead of one
-/// pass for the fingers and another for the objects. With `refs`, returns
+/// Gathers all at once, when the neighbour list is rebuilt (after a
+/// registration, before the contacts; or after the walk over the pairs, when
+/// the list went stale in it: see [`SoftFingerPipeline::begin_step`]), what
+/// the contacts need of each registered collider and its body into
+/// `scratch.fingers` and `scratch.objects`, visiting the colliders in
+/// `order`: arena order, so that Rapier's colliders and bodies are read in
+/// one forward pass, the way they lie in memory. With `refs`, returns
 /// whether any collider moved by more than the limit or the number of
 /// colliders changed; without, returns true.
 fn gather(
