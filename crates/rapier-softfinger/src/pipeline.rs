@@ -1507,8 +1507,11 @@ impl SoftFingerPipeline {
                 for c in &cells[lo..hi] {
                     let oi = c.2 as usize;
                     let d = p - self.ref_objects[oi];
-                    let reach = reach_f + bound(&self.objects[oi]);
-                    if d.dot(d) < reach * reach {
+                    let oe = &self.objects[oi];
+                    let reach = reach_f + bound(oe);
+                    // A pair the user's collision groups exclude never
+                    // touches (the groups are kept from registration).
+                    if d.dot(d) < reach * reach && fe.user_groups.test(oe.user_groups) {
                         self.neighbours.push((fi as u32, oi as u32));
                     }
                 }
@@ -1852,7 +1855,10 @@ impl EvalContext<'_> {
         let old = slot.as_ref().map(|(rep, st)| (rep.force, **st));
         let fe = &self.fingers[fi as usize];
         let oe = &self.objects[oi as usize];
-        if !ff.ok() || !of.ok() || !fe.user_groups.test(oe.user_groups) {
+        // The user's collision groups of the pair need no test: they are
+        // fixed at registration, and a pair they exclude is never in the
+        // neighbour list, so it never starts a contact.
+        if !ff.ok() || !of.ok() {
             return Outcome::None;
         }
         // Solver groups say whether Rapier computes contact forces for a pair;
@@ -1861,7 +1867,10 @@ impl EvalContext<'_> {
             return Outcome::None;
         }
         let (t1, t2) = (ff.ty, of.ty);
-        if !(ff.types.test(t1, t2) || of.types.test(t1, t2)) {
+        // Rapier's narrow phase asks `test` of either collider's types; the
+        // test is one bit lookup per order of the pair, so asking it of the
+        // union of the two is the same question, asked once.
+        if !(ff.types | of.types).test(t1, t2) {
             return Outcome::None;
         }
         if fe.user_filter || of.flagged() {
@@ -2024,18 +2033,17 @@ impl EvalContext<'_> {
                 omega2 = omega2.max(add_load(scratch, self.stamp, h, -force_w, t, share(ff)));
             }
         }
-        // Keep the pair awake while its force is still changing.
-        if let Some((old_force, _)) = old {
+        // Keep the pair awake while its force is still changing. Only bodies
+        // whose sleep clock runs need it reset: without one, nothing to test.
+        let clock_o = object_dynamic && of.sleep_clock();
+        let clock_f = finger_dynamic && ff.sleep_clock();
+        if let (Some((old_force, _)), true) = (old, clock_o || clock_f) {
             let change = v64(old_force) - force_w;
             if change.dot(change) > KEEP_AWAKE_FRACTION * KEEP_AWAKE_FRACTION * force_w.dot(force_w)
             {
-                // Only bodies whose sleep clock runs need it reset.
-                for h in [
-                    of.body().filter(|_| object_dynamic && of.sleep_clock()),
-                    ff.body().filter(|_| finger_dynamic && ff.sleep_clock()),
-                ]
-                .into_iter()
-                .flatten()
+                for h in [of.body().filter(|_| clock_o), ff.body().filter(|_| clock_f)]
+                    .into_iter()
+                    .flatten()
                 {
                     scratch.wakes.push((h, true));
                 }
@@ -2081,5 +2089,61 @@ impl EvalContext<'_> {
             None => emit(report, state),
         }
         Outcome::Touching(omega2)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn collision_types_of_the_union_answer_as_either_collider_does() {
+        // The contact asks `test` once, of the union of the two colliders'
+        // types, where Rapier's narrow phase asks it of each: the same answer
+        // for every combination of the six flags on either side and every
+        // pair of body types (the soft frame included).
+        let flags = [
+            ActiveCollisionTypes::DYNAMIC_DYNAMIC,
+            ActiveCollisionTypes::DYNAMIC_KINEMATIC,
+            ActiveCollisionTypes::DYNAMIC_FIXED,
+            ActiveCollisionTypes::KINEMATIC_KINEMATIC,
+            ActiveCollisionTypes::KINEMATIC_FIXED,
+            ActiveCollisionTypes::FIXED_FIXED,
+        ];
+        let set = |mask: usize| {
+            (0..flags.len())
+                .filter(|k| mask >> k & 1 == 1)
+                .fold(ActiveCollisionTypes::empty(), |acc, k| acc | flags[k])
+        };
+        let types = [
+            RigidBodyType::Dynamic,
+            RigidBodyType::Fixed,
+            RigidBodyType::KinematicPositionBased,
+            RigidBodyType::KinematicVelocityBased,
+            RigidBodyType::SoftFrame,
+        ];
+        let (mut allowed, mut refused) = (0, 0);
+        for a in 0..1 << flags.len() {
+            for b in 0..1 << flags.len() {
+                let (ta, tb) = (set(a), set(b));
+                for &t1 in &types {
+                    for &t2 in &types {
+                        let either = ta.test(t1, t2) || tb.test(t1, t2);
+                        assert_eq!(
+                            (ta | tb).test(t1, t2),
+                            either,
+                            "{ta:?} {tb:?} {t1:?} {t2:?}"
+                        );
+                        if either {
+                            allowed += 1;
+                        } else {
+                            refused += 1;
+                        }
+                    }
+                }
+            }
+        }
+        // Both answers occur, so the comparison means something.
+        assert!(allowed > 0 && refused > 0);
     }
 }
