@@ -1214,6 +1214,8 @@ impl SoftFingerPipeline {
         // then left as they are, to be refilled by a rebuild): the current
         // finger's, as a finger's pairs are consecutive in the walk, and the
         // last few objects', as an object's pairs are usually close.
+        // How many frames the walk computed (each once).
+        let mut seen = 0usize;
         let mut finger_at = usize::MAX;
         let mut finger_fr = Frame::default();
         let mut recent = [(usize::MAX, Frame::default()); 4];
@@ -1263,6 +1265,7 @@ impl SoftFingerPipeline {
                     finger_at = fi;
                     if seen_fingers[fi] != stamp {
                         seen_fingers[fi] = stamp;
+                        seen += 1;
                         moved |= finger_fr.moved_from(self.ref_fingers[fi], limit2);
                     }
                 }
@@ -1276,6 +1279,7 @@ impl SoftFingerPipeline {
                         recent[k].0 = oi;
                         if seen_objects[oi] != stamp {
                             seen_objects[oi] = stamp;
+                            seen += 1;
                             moved |= fr.moved_from(self.ref_objects[oi], limit2);
                         }
                         k
@@ -1323,8 +1327,9 @@ impl SoftFingerPipeline {
                 }
             }
         }
-        if lazy {
-            // The frames no contact needed, in arena order.
+        // The frames no contact needed, in arena order: none if the walk
+        // computed every frame, and no need once the list is known stale.
+        if lazy && !moved && seen < nf + no {
             for item in &self.gather_order {
                 let (local, r0) = match item.slot {
                     Slot::Finger(i) if seen_fingers[i as usize] != stamp => {
@@ -1631,23 +1636,40 @@ fn frame(
     // Rapier keeps rotations unit to the precision of its `Real`.
     let unit = |q: Rotation| (f(q.re), f(q.im));
     let ty = body.map_or(RigidBodyType::Fixed, |b| b.body_type());
-    // A fixed body needs its pose only.
-    let (pose, bpose) = if ty == RigidBodyType::Fixed {
+    // The collider's translation, and the rotation its frame turns with: a
+    // finger's body's (the collider's without a body), an object collider's
+    // own. A fixed body needs its pose only; the collider's pose on it is
+    // `bp * rel` (`Pose` multiplication), written out so that only the
+    // rotation used is computed.
+    let (translation, rotation, bpose) = if ty == RigidBodyType::Fixed {
         match (body, co.position_wrt_parent()) {
-            (Some(b), Some(rel)) => (*b.position() * *rel, Some(*b.position())),
-            _ => (*co.position(), None),
+            (Some(b), Some(rel)) => {
+                let bp = *b.position();
+                let translation = bp.translation + bp.rotation.transform_vector(rel.translation);
+                let rotation = match local {
+                    Some(_) => bp.rotation,
+                    None => bp.rotation * rel.rotation,
+                };
+                (translation, rotation, Some(bp))
+            }
+            _ => (co.position().translation, co.position().rotation, None),
         }
     } else {
-        collider_pose(co, body, dt, alpha)
+        let (pose, bpose) = collider_pose(co, body, dt, alpha);
+        let rotation = match (local, bpose) {
+            (Some(_), Some(bp)) => bp.rotation,
+            _ => pose.rotation,
+        };
+        (pose.translation, rotation, bpose)
     };
     out.rot = match local {
         Some((lc, ls)) => {
-            let (bc, bs) = unit(bpose.unwrap_or(pose).rotation);
+            let (bc, bs) = unit(rotation);
             (bc * lc - bs * ls, bs * lc + bc * ls)
         }
-        None => unit(pose.rotation),
+        None => unit(rotation),
     };
-    out.translation = pose.translation;
+    out.translation = translation;
     out.solver_groups = co.solver_groups();
     out.types = co.active_collision_types();
     out.ty = ty;
