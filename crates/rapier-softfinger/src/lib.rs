@@ -102,11 +102,15 @@
 //! once (an object whose pairs lie far apart in the walk over the pairs, more
 //! often). A collider is read when its contacts (or neighbour pairs) are
 //! evaluated, so that the contact finds it still in the cache, and kept in a
-//! local, not stored; the colliders no pair needed are read after the
-//! contacts, in arena order (the order they lie in memory). If any collider moved far enough to make the
-//! neighbour list stale, the list is rebuilt then and the pairs it gained are
-//! evaluated in the same step. After a registration, all colliders are read
-//! first, in arena order, and the list is built before the contacts.
+//! local, not stored; the colliders no pair needed (if any) are read after
+//! the contacts, in arena order (the order they lie in memory), unless the
+//! list is already known to be stale. If any collider moved far enough to
+//! make the neighbour list stale, the list is rebuilt then and the pairs it
+//! gained are evaluated in the same step. After a registration, all
+//! colliders are read first, in arena order, and the list is built before the
+//! contacts. A contact tests only what can change between steps: the user's
+//! collision groups of a pair are fixed at registration and tested once, when
+//! the pair enters the neighbour list.
 //!
 //! These reads go through Rapier's getters, which inline into the plugin only
 //! with link-time optimisation: the `softgrasp` workspace builds its release
