@@ -1210,12 +1210,12 @@ impl SoftFingerPipeline {
         }
         let ctx = eval_context!();
         let mut omega_max2 = 0.0f64;
+        // How many frames the walk computed (each once).
+        let mut seen = 0usize;
         // Lazy frames live in locals, not in the frames' arrays (which are
         // then left as they are, to be refilled by a rebuild): the current
         // finger's, as a finger's pairs are consecutive in the walk, and the
         // last few objects', as an object's pairs are usually close.
-        // How many frames the walk computed (each once).
-        let mut seen = 0usize;
         let mut finger_at = usize::MAX;
         let mut finger_fr = Frame::default();
         let mut recent = [(usize::MAX, Frame::default()); 4];
