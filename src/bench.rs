@@ -395,3 +395,95 @@ pub fn text(rep: &BenchReport) -> String {
     }
     o
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Rapier's finger–box contact pairs with at least one active contact.
+    fn rigid_touching(w: &GraspWorld) -> usize {
+        w.world
+            .narrow_phase
+            .contact_pairs()
+            .filter(|p| p.has_any_active_contact())
+            .count()
+    }
+
+    #[test]
+    fn the_soft_and_rigid_bench_worlds_hold_the_same_grasps() {
+        // The ratios compare like with like: the same bodies, colliders and
+        // dt; in the soft world every finger touches its box through the
+        // plugin alone, in the rigid world through Rapier alone; and both
+        // hold their boxes (a world whose boxes fell away would time nothing).
+        let n = 4;
+        let dt = 1e-3;
+        let mut soft = GraspWorld::with_filter(n, WorldKind::SoftGroups, dt);
+        let mut hooks = GraspWorld::with_filter(n, WorldKind::SoftHooks, dt);
+        let mut rigid = GraspWorld::with_filter(n, WorldKind::Rigid, dt);
+        let start: Vec<Vector> = soft
+            .world
+            .bodies
+            .iter()
+            .map(|(_, b)| b.translation())
+            .collect();
+        for _ in 0..200 {
+            soft.step();
+            hooks.step();
+            rigid.step();
+        }
+        for w in [&soft, &hooks, &rigid] {
+            assert_eq!(w.world.bodies.len(), 3 * n);
+            assert_eq!(w.world.colliders.len(), 3 * n);
+            assert_eq!(w.world.integration_parameters.dt, real(dt));
+            // 200 ms of gravity unopposed would carry a box 196 mm down;
+            // held, it moves by well under a millimetre.
+            for ((_, b), p0) in w.world.bodies.iter().zip(&start) {
+                let moved = (b.translation() - *p0).length();
+                assert!(moved < real(1e-3), "a body moved by {moved} m");
+            }
+        }
+        assert_eq!(soft.soft.reports().len(), 2 * n);
+        assert_eq!(hooks.soft.reports().len(), 2 * n);
+        assert_eq!(rigid.soft.reports().len(), 0);
+        assert_eq!(rigid_touching(&soft), 0);
+        assert_eq!(rigid_touching(&hooks), 0);
+        assert_eq!(rigid_touching(&rigid), 2 * n);
+    }
+
+    #[test]
+    fn bench_json_names_the_public_fields() {
+        let rep = BenchReport {
+            moment_ns_per_eval: 40.0,
+            sweep_parallel_speedup: 1.9,
+            threads: 2,
+            atlas_parallel_speedup: 1.9,
+            grasps: vec![GraspFigures {
+                n: 1,
+                soft_us_per_step: 1.0,
+                rigid_us_per_step: 2.0,
+                ratio: 0.5,
+                soft_hooks_us_per_step: 1.5,
+                ratio_hooks: 0.75,
+            }],
+            dt_s: 1e-3,
+            machine: "m".into(),
+        };
+        let v = serde_json::to_value(&rep).expect("serialises");
+        for key in [
+            "moment_ns_per_eval",
+            "sweep_parallel_speedup",
+            "threads",
+            "grasps",
+            "dt_s",
+            "machine",
+        ] {
+            assert!(v.get(key).is_some(), "{key} missing");
+        }
+        let g = &v["grasps"][0];
+        for key in ["n", "soft_us_per_step", "rigid_us_per_step", "ratio"] {
+            assert!(g.get(key).is_some(), "grasps[0].{key} missing");
+        }
+        assert_eq!(g["ratio"], 0.5);
+        assert_eq!(v["threads"], 2);
+    }
+}
