@@ -348,17 +348,33 @@ pub fn grasp_figures(n: usize, dt: f64, quick: bool) -> GraspFigures {
 /// Runs every measurement. `quick` keeps it under 20 s.
 #[must_use]
 pub fn run(quick: bool) -> BenchReport {
+    run_with_progress(quick, &mut |_| {})
+}
+
+/// [`run`], telling `progress` which measurement starts (one line each, such
+/// as `"M(theta), two contacts"` or `"1000 grasps"`), and `"done"` at the end.
+pub fn run_with_progress(quick: bool, progress: &mut dyn FnMut(&str)) -> BenchReport {
     let dt = 1e-3;
     let ex1 = Scene::preset("ex1").expect("preset");
+    progress("M(theta), two contacts");
     let moment = moment_ns(
         ex1.grasp(),
         if quick { 2_000_000 } else { 10_000_000 },
         if quick { 5 } else { 9 },
     );
+    progress("parallel sweep");
     let (speedup, threads) = sweep_speedup(quick);
+    progress("atlas grid");
     let atlas = atlas_speedup(quick, threads);
     let sizes: &[usize] = &[1, 10, 100, 1000];
-    let grasps = sizes.iter().map(|&n| grasp_figures(n, dt, quick)).collect();
+    let grasps = sizes
+        .iter()
+        .map(|&n| {
+            progress(&format!("{n} grasp{}", if n == 1 { "" } else { "s" }));
+            grasp_figures(n, dt, quick)
+        })
+        .collect();
+    progress("done");
     BenchReport {
         moment_ns_per_eval: moment,
         sweep_parallel_speedup: speedup,

@@ -151,7 +151,8 @@ pub enum Command {
         format: Option<TableFormat>,
     },
     /// Measure the speed figures: M(theta) per evaluation, the parallel sweep,
-    /// and soft against rigid grasps in Rapier for 1 to 1000 grasps.
+    /// and soft against rigid grasps in Rapier for 1 to 1000 grasps
+    /// (progress on standard error).
     Bench {
         /// Print the figures as JSON.
         #[arg(long)]
@@ -409,7 +410,12 @@ pub fn execute(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
             }
         },
         Command::Bench { json, quick } => {
-            let rep = crate::bench::run(*quick);
+            // Progress on standard error (a full run takes minutes), the
+            // figures on standard output.
+            let t0 = std::time::Instant::now();
+            let rep = crate::bench::run_with_progress(*quick, &mut |stage| {
+                eprintln!("bench [{:.0} s]: {stage}", t0.elapsed().as_secs_f64());
+            });
             let text = if *json {
                 format!(
                     "{}\n",
