@@ -10,6 +10,10 @@
 //!   soft-finger plugin and with Rapier's own rigid contact between the same
 //!   discs and boxes; same dt and solver settings. The two are timed in turns
 //!   and each figure is the median of several repetitions.
+//! - `machine` and `f64_mul_ns`: the CPU (its name and, on x86, its family,
+//!   model and stepping numbers) and the latency of one dependent f64
+//!   multiply, measured in the same run: a shared machine's speed varies
+//!   from day to day, and the gauge tells a slow host from slow code.
 
 use rapier_softfinger::pipeline::PairFilter;
 use rapier_softfinger::rapier::prelude::*;
@@ -56,6 +60,9 @@ pub struct BenchReport {
     pub dt_s: f64,
     /// CPU model and core count.
     pub machine: String,
+    /// One dependent f64 multiply \[ns\], measured beside the figures: a
+    /// clock gauge ([`f64_mul_ns`]) that tells a slow host from slow code.
+    pub f64_mul_ns: f64,
 }
 
 #[allow(clippy::unnecessary_cast)]
@@ -79,16 +86,54 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// The CPU model and the number of hardware threads.
 #[must_use]
 pub fn machine() -> String {
-    let model = std::fs::read_to_string("/proc/cpuinfo")
-        .ok()
-        .and_then(|t| {
-            t.lines()
-                .find(|l| l.starts_with("model name"))
-                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
-        })
-        .unwrap_or_else(|| std::env::consts::ARCH.to_string());
     let threads = std::thread::available_parallelism().map_or(1, usize::from);
-    format!("{model}, {threads} hardware threads")
+    machine_from_cpuinfo(
+        &std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default(),
+        threads,
+    )
+}
+
+/// The machine line from the text of `/proc/cpuinfo`: the model name, then
+/// the family, model and stepping numbers where given (a virtual machine may
+/// name only "Xeon Processor"; the numbers tell its hosts apart, such as
+/// family 6, model 85 for a Skylake or Cascade Lake server core), then the
+/// thread count. Without a model name, the architecture.
+#[must_use]
+pub fn machine_from_cpuinfo(cpuinfo: &str, threads: usize) -> String {
+    let field = |key: &str| {
+        cpuinfo
+            .lines()
+            .find(|l| l.split(':').next().is_some_and(|k| k.trim() == key))
+            .and_then(|l| l.split_once(':'))
+            .map(|(_, v)| v.trim().to_string())
+            .filter(|v| !v.is_empty())
+    };
+    let name = field("model name").unwrap_or_else(|| std::env::consts::ARCH.to_string());
+    let ids = match (field("cpu family"), field("model"), field("stepping")) {
+        (Some(f), Some(m), Some(s)) => format!(" (family {f}, model {m}, stepping {s})"),
+        _ => String::new(),
+    };
+    let plural = if threads == 1 { "" } else { "s" };
+    format!("{name}{ids}, {threads} hardware thread{plural}")
+}
+
+/// Median nanoseconds of one f64 multiply whose input is the previous
+/// product: the latency of the multiplier, a clock gauge (4 cycles on Intel
+/// cores since Skylake, so 4 / this is the clock in GHz there).
+#[must_use]
+pub fn f64_mul_ns(links: u32, reps: usize) -> f64 {
+    let mut times = Vec::with_capacity(reps);
+    for _ in 0..reps {
+        let a = black_box(1.000_000_1_f64);
+        let t0 = Instant::now();
+        let mut x = black_box(1.0_f64);
+        for _ in 0..links {
+            x *= a;
+        }
+        black_box(x);
+        times.push(t0.elapsed().as_secs_f64() * 1e9 / f64::from(links));
+    }
+    median(times)
 }
 
 /// Median nanoseconds of one `grasp.moment(θ)` over θ spanning the range.
@@ -356,6 +401,8 @@ pub fn run(quick: bool) -> BenchReport {
 pub fn run_with_progress(quick: bool, progress: &mut dyn FnMut(&str)) -> BenchReport {
     let dt = 1e-3;
     let ex1 = Scene::preset("ex1").expect("preset");
+    progress("clock gauge");
+    let mul = f64_mul_ns(if quick { 2_000_000 } else { 10_000_000 }, 5);
     progress("M(theta), two contacts");
     let moment = moment_ns(
         ex1.grasp(),
@@ -383,6 +430,7 @@ pub fn run_with_progress(quick: bool, progress: &mut dyn FnMut(&str)) -> BenchRe
         grasps,
         dt_s: dt,
         machine: machine(),
+        f64_mul_ns: mul,
     }
 }
 
@@ -390,8 +438,10 @@ pub fn run_with_progress(quick: bool, progress: &mut dyn FnMut(&str)) -> BenchRe
 #[must_use]
 pub fn text(rep: &BenchReport) -> String {
     let mut o = format!(
-        "machine: {}\nM(theta), two contacts: {:.1} ns per evaluation\nparallel sweep: {:.2}x on {} threads; atlas grid {:.2}x\n\ngrasps  soft, groups [us/step/grasp]  soft, hooks  rigid  groups/rigid  hooks/rigid   (dt = {} s)\n",
+        "machine: {}\nf64 multiply, dependent: {:.3} ns (clock {:.2} GHz if it takes 4 cycles)\nM(theta), two contacts: {:.1} ns per evaluation\nparallel sweep: {:.2}x on {} threads; atlas grid {:.2}x\n\ngrasps  soft, groups [us/step/grasp]  soft, hooks  rigid  groups/rigid  hooks/rigid   (dt = {} s)\n",
         rep.machine,
+        rep.f64_mul_ns,
+        4.0 / rep.f64_mul_ns,
         rep.moment_ns_per_eval,
         rep.sweep_parallel_speedup,
         rep.threads,
@@ -483,6 +533,7 @@ mod tests {
             }],
             dt_s: 1e-3,
             machine: "m".into(),
+            f64_mul_ns: 1.7,
         };
         let v = serde_json::to_value(&rep).expect("serialises");
         for key in [
@@ -501,5 +552,29 @@ mod tests {
         }
         assert_eq!(g["ratio"], 0.5);
         assert_eq!(v["threads"], 2);
+        // Beyond the list: the atlas, the hooks figures and the gauge.
+        for key in ["atlas_parallel_speedup", "f64_mul_ns"] {
+            assert!(v.get(key).is_some(), "{key} missing");
+        }
+        assert!(g.get("ratio_hooks").is_some());
+    }
+
+    #[test]
+    fn the_machine_line_names_the_cpu_by_its_numbers_too() {
+        let cpuinfo = "processor\t: 0\nvendor_id\t: GenuineIntel\ncpu family\t: 6\nmodel\t\t: 85\nmodel name\t: Intel(R) Xeon(R) Processor @ 2.00GHz\nstepping\t: 4\n\nprocessor\t: 1\nmodel\t\t: 85\n";
+        assert_eq!(
+            machine_from_cpuinfo(cpuinfo, 2),
+            "Intel(R) Xeon(R) Processor @ 2.00GHz (family 6, model 85, stepping 4), 2 hardware threads"
+        );
+        // Without the numbers (other architectures), the name alone.
+        assert_eq!(
+            machine_from_cpuinfo("model name : Some CPU\n", 4),
+            "Some CPU, 4 hardware threads"
+        );
+        // Without a model name, the architecture.
+        assert_eq!(
+            machine_from_cpuinfo("", 1),
+            format!("{}, 1 hardware thread", std::env::consts::ARCH)
+        );
     }
 }
