@@ -58,7 +58,8 @@ pub struct BenchReport {
     pub grasps: Vec<GraspFigures>,
     /// Time step of the worlds \[s\].
     pub dt_s: f64,
-    /// CPU model and core count.
+    /// CPU model (with its family, model and stepping numbers where
+    /// `/proc/cpuinfo` gives them) and hardware thread count.
     pub machine: String,
     /// One dependent f64 multiply \[ns\], measured beside the figures: a
     /// clock gauge ([`f64_mul_ns`]) that tells a slow host from slow code.
@@ -119,9 +120,11 @@ pub fn machine_from_cpuinfo(cpuinfo: &str, threads: usize) -> String {
 
 /// Median nanoseconds of one f64 multiply whose input is the previous
 /// product: the latency of the multiplier, a clock gauge (4 cycles on Intel
-/// cores since Skylake, so 4 / this is the clock in GHz there).
+/// cores since Skylake, so 4 / this is the clock in GHz there). At least
+/// one link and one repetition are run.
 #[must_use]
 pub fn f64_mul_ns(links: u32, reps: usize) -> f64 {
+    let (links, reps) = (links.max(1), reps.max(1));
     let mut times = Vec::with_capacity(reps);
     for _ in 0..reps {
         let a = black_box(1.000_000_1_f64);
@@ -137,8 +140,10 @@ pub fn f64_mul_ns(links: u32, reps: usize) -> f64 {
 }
 
 /// Median nanoseconds of one `grasp.moment(θ)` over θ spanning the range.
+/// At least one evaluation and one repetition are run.
 #[must_use]
 pub fn moment_ns(grasp: &Grasp, evals: usize, reps: usize) -> f64 {
+    let (evals, reps) = (evals.max(1), reps.max(1));
     let r = grasp.valid_range();
     let thetas: Vec<f64> = (0..1024)
         .map(|k| r.lo.theta * 0.99 + (r.hi.theta - r.lo.theta) * 0.99 * k as f64 / 1023.0)
@@ -557,6 +562,18 @@ mod tests {
             assert!(v.get(key).is_some(), "{key} missing");
         }
         assert!(g.get("ratio_hooks").is_some());
+    }
+
+    #[test]
+    fn zero_counts_still_give_a_number() {
+        // Without the guard, 0 evaluations or links would divide the time
+        // by 0 (NaN, or ∞ when the clock ticked), and 0 repetitions would
+        // leave no time to take the median of.
+        let ex1 = Scene::preset("ex1").expect("preset");
+        for reps in [0, 1] {
+            assert!(moment_ns(ex1.grasp(), 0, reps).is_finite());
+            assert!(f64_mul_ns(0, reps).is_finite());
+        }
     }
 
     #[test]
