@@ -15,7 +15,7 @@
 //! results). Every figure is the median of 7 runs, in ns;
 //! cycles assume a 4-cycle f64 multiply (Intel cores since Skylake).
 
-use softgrasp::bench::{f64_mul_ns, moment_ns};
+use softgrasp::bench::{f64_mul_ns, moment_ns, moment_thetas};
 use softgrasp_model::Scene;
 use std::hint::black_box;
 use std::time::Instant;
@@ -57,10 +57,7 @@ fn main() {
 
     let scene = Scene::preset("ex1").expect("preset ex1");
     let grasp = scene.grasp();
-    let r = grasp.valid_range();
-    let thetas: Vec<f64> = (0..1024)
-        .map(|k| r.lo.theta * 0.99 + (r.hi.theta - r.lo.theta) * 0.99 * f64::from(k) / 1023.0)
-        .collect();
+    let thetas = moment_thetas(grasp);
     let evals = 1_000_000;
     // The bench's own figure.
     let independent = moment_ns(grasp, evals, 7);

@@ -139,15 +139,22 @@ pub fn f64_mul_ns(links: u32, reps: usize) -> f64 {
     median(times)
 }
 
-/// Median nanoseconds of one `grasp.moment(θ)` over θ spanning the range.
+/// The 1024 rotations θ \[rad\] that [`moment_ns`] cycles through: evenly
+/// spaced over 99 % of the grasp's valid range.
+#[must_use]
+pub fn moment_thetas(grasp: &Grasp) -> Vec<f64> {
+    let r = grasp.valid_range();
+    (0..1024)
+        .map(|k| r.lo.theta * 0.99 + (r.hi.theta - r.lo.theta) * 0.99 * f64::from(k) / 1023.0)
+        .collect()
+}
+
+/// Median nanoseconds of one `grasp.moment(θ)` over [`moment_thetas`].
 /// At least one evaluation and one repetition are run.
 #[must_use]
 pub fn moment_ns(grasp: &Grasp, evals: usize, reps: usize) -> f64 {
     let (evals, reps) = (evals.max(1), reps.max(1));
-    let r = grasp.valid_range();
-    let thetas: Vec<f64> = (0..1024)
-        .map(|k| r.lo.theta * 0.99 + (r.hi.theta - r.lo.theta) * 0.99 * k as f64 / 1023.0)
-        .collect();
+    let thetas = moment_thetas(grasp);
     let mut times = Vec::with_capacity(reps);
     for _ in 0..reps {
         let t0 = Instant::now();
