@@ -150,9 +150,9 @@ pub enum Command {
         #[arg(long, value_enum)]
         format: Option<TableFormat>,
     },
-    /// Measure the speed figures: M(theta) per evaluation, the parallel sweep,
-    /// and soft against rigid grasps in Rapier for 1 to 1000 grasps
-    /// (progress on standard error).
+    /// Measure the speed figures: M(theta) per evaluation, the parallel sweep
+    /// and atlas, and soft against rigid grasps in Rapier for 1 to 1000
+    /// grasps, beside the CPU and a clock gauge (progress on standard error).
     Bench {
         /// Print the figures as JSON.
         #[arg(long)]
