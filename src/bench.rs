@@ -14,6 +14,10 @@
 //!   model and stepping numbers) and the latency of one dependent f64
 //!   multiply, measured in the same run: a shared machine's speed varies
 //!   from day to day, and the gauge tells a slow host from slow code.
+//! - `runs` and `targets`: how many full runs each figure is the median of
+//!   (`--runs N`, [`run_many`]), and the README's performance targets with
+//!   whether the figures meet them ([`targets`]). The targets are for
+//!   medians: one run on a shared machine scatters around them.
 
 use rapier_softfinger::pipeline::PairFilter;
 use rapier_softfinger::rapier::prelude::*;
@@ -64,6 +68,154 @@ pub struct BenchReport {
     /// One dependent f64 multiply \[ns\], measured beside the figures: a
     /// clock gauge ([`f64_mul_ns`]) that tells a slow host from slow code.
     pub f64_mul_ns: f64,
+    /// How many full runs each figure is the median of ([`median_of`]); 1
+    /// for one run.
+    pub runs: usize,
+}
+
+/// Most full runs `softgrasp bench --runs` takes.
+pub const MAX_RUNS: i64 = 100;
+
+/// Whether a figure must stay at most or at least at its bound.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Relation {
+    /// measured ≤ bound.
+    #[serde(rename = "<=")]
+    AtMost,
+    /// measured ≥ bound.
+    #[serde(rename = ">=")]
+    AtLeast,
+}
+
+/// One performance target of the README and whether a report meets it.
+/// The targets are for medians over runs: one run of a shared machine
+/// scatters around them (see `--runs`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Target {
+    /// The figure, as the text output names it.
+    pub figure: String,
+    /// Its value in the report, in `unit`.
+    pub measured: f64,
+    /// How `measured` must compare with `bound`.
+    pub relation: Relation,
+    /// The target, in `unit`.
+    pub bound: f64,
+    /// `"ns"`, `"x"` (a speed-up) or `""` (a ratio of times).
+    pub unit: &'static str,
+    /// Whether `measured` meets `bound` (never for a NaN).
+    pub met: bool,
+}
+
+/// The targets: M(θ) ≤ 50 ns, both parallel speed-ups ≥ 1.8×, and the
+/// soft/rigid step-time ratio ≤ 1.0 at 1 grasp and ≤ 0.6 at 1000 (where the
+/// report has those sizes).
+#[must_use]
+pub fn targets(rep: &BenchReport) -> Vec<Target> {
+    let target = |figure: String, measured: f64, relation, bound, unit| Target {
+        met: match relation {
+            Relation::AtMost => measured <= bound,
+            Relation::AtLeast => measured >= bound,
+        },
+        figure,
+        measured,
+        relation,
+        bound,
+        unit,
+    };
+    let mut t = vec![
+        target(
+            "M(theta), two contacts".into(),
+            rep.moment_ns_per_eval,
+            Relation::AtMost,
+            50.0,
+            "ns",
+        ),
+        target(
+            format!("parallel sweep, {} threads", rep.threads),
+            rep.sweep_parallel_speedup,
+            Relation::AtLeast,
+            1.8,
+            "x",
+        ),
+        target(
+            format!("atlas grid, {} threads", rep.threads),
+            rep.atlas_parallel_speedup,
+            Relation::AtLeast,
+            1.8,
+            "x",
+        ),
+    ];
+    for (n, bound) in [(1, 1.0), (1000, 0.6)] {
+        if let Some(g) = rep.grasps.iter().find(|g| g.n == n) {
+            let plural = if n == 1 { "" } else { "s" };
+            t.push(target(
+                format!("soft/rigid, {n} grasp{plural}"),
+                g.ratio,
+                Relation::AtMost,
+                bound,
+                "",
+            ));
+        }
+    }
+    t
+}
+
+/// The report of several runs: each figure the median of the runs' figures
+/// (a grasp size's over the runs that have it), `runs` their total; the
+/// machine, threads and dt of the first. `None` without a report.
+#[must_use]
+pub fn median_of(reports: &[BenchReport]) -> Option<BenchReport> {
+    let first = reports.first()?;
+    let m = |f: fn(&BenchReport) -> f64| median(reports.iter().map(f).collect());
+    let grasps = first
+        .grasps
+        .iter()
+        .map(|g0| {
+            let rows: Vec<&GraspFigures> = reports
+                .iter()
+                .filter_map(|r| r.grasps.iter().find(|g| g.n == g0.n))
+                .collect();
+            let m = |f: fn(&GraspFigures) -> f64| median(rows.iter().map(|g| f(g)).collect());
+            GraspFigures {
+                n: g0.n,
+                soft_us_per_step: m(|g| g.soft_us_per_step),
+                rigid_us_per_step: m(|g| g.rigid_us_per_step),
+                ratio: m(|g| g.ratio),
+                soft_hooks_us_per_step: m(|g| g.soft_hooks_us_per_step),
+                ratio_hooks: m(|g| g.ratio_hooks),
+            }
+        })
+        .collect();
+    Some(BenchReport {
+        moment_ns_per_eval: m(|r| r.moment_ns_per_eval),
+        sweep_parallel_speedup: m(|r| r.sweep_parallel_speedup),
+        threads: first.threads,
+        atlas_parallel_speedup: m(|r| r.atlas_parallel_speedup),
+        grasps,
+        dt_s: first.dt_s,
+        machine: first.machine.clone(),
+        f64_mul_ns: m(|r| r.f64_mul_ns),
+        runs: reports.iter().map(|r| r.runs).sum(),
+    })
+}
+
+/// The JSON of `softgrasp bench --json`: the report's fields and its
+/// [`targets`].
+#[derive(Serialize)]
+struct BenchJson<'a> {
+    #[serde(flatten)]
+    report: &'a BenchReport,
+    targets: Vec<Target>,
+}
+
+/// The report as the JSON `softgrasp bench --json` prints.
+#[must_use]
+pub fn json(rep: &BenchReport) -> String {
+    let doc = BenchJson {
+        report: rep,
+        targets: targets(rep),
+    };
+    serde_json::to_string_pretty(&doc).unwrap_or_default()
 }
 
 #[allow(clippy::unnecessary_cast)]
@@ -408,6 +560,25 @@ pub fn run(quick: bool) -> BenchReport {
     run_with_progress(quick, &mut |_| {})
 }
 
+/// `runs` full runs (at least one) and the median of each figure over them
+/// ([`median_of`]); `progress` hears each run's stages, prefixed with
+/// `"run k of n: "` when there are several.
+pub fn run_many(quick: bool, runs: usize, progress: &mut dyn FnMut(&str)) -> BenchReport {
+    let runs = runs.max(1);
+    let reports: Vec<BenchReport> = (1..=runs)
+        .map(|k| {
+            if runs == 1 {
+                run_with_progress(quick, progress)
+            } else {
+                run_with_progress(quick, &mut |stage| {
+                    progress(&format!("run {k} of {runs}: {stage}"));
+                })
+            }
+        })
+        .collect();
+    median_of(&reports).expect("at least one run")
+}
+
 /// [`run`], telling `progress` which measurement starts (one line each, such
 /// as `"M(theta), two contacts"` or `"1000 grasps"`), and `"done"` at the end.
 pub fn run_with_progress(quick: bool, progress: &mut dyn FnMut(&str)) -> BenchReport {
@@ -443,6 +614,7 @@ pub fn run_with_progress(quick: bool, progress: &mut dyn FnMut(&str)) -> BenchRe
         dt_s: dt,
         machine: machine(),
         f64_mul_ns: mul,
+        runs: 1,
     }
 }
 
@@ -469,6 +641,32 @@ pub fn text(rep: &BenchReport) -> String {
             g.rigid_us_per_step,
             g.ratio,
             g.ratio_hooks
+        ));
+    }
+    if rep.runs > 1 {
+        o.push_str(&format!(
+            "\ntargets (each figure the median of {} runs):\n",
+            rep.runs
+        ));
+    } else {
+        o.push_str("\ntargets (for medians; one run scatters around them, --runs N gives the median of N):\n");
+    }
+    for t in targets(rep) {
+        let rel = match t.relation {
+            Relation::AtMost => "<=",
+            Relation::AtLeast => ">=",
+        };
+        let (unit, digits) = match t.unit {
+            "" => (String::new(), 3),
+            "x" => ("x".to_string(), 2),
+            u => (format!(" {u}"), 1),
+        };
+        let measured = format!("{:.digits$}{unit}", t.measured);
+        let bound = format!("{rel} {}{unit}", t.bound);
+        let verdict = if t.met { "met" } else { "not met" };
+        o.push_str(&format!(
+            "  {:<28} {measured:>12}  {bound:<10} {verdict}\n",
+            t.figure
         ));
     }
     o
@@ -546,6 +744,7 @@ mod tests {
             dt_s: 1e-3,
             machine: "m".into(),
             f64_mul_ns: 1.7,
+            runs: 1,
         };
         let v = serde_json::to_value(&rep).expect("serialises");
         for key in [
@@ -569,6 +768,121 @@ mod tests {
             assert!(v.get(key).is_some(), "{key} missing");
         }
         assert!(g.get("ratio_hooks").is_some());
+        // The printed JSON: the same fields beside the runs and the targets.
+        let printed: serde_json::Value =
+            serde_json::from_str(&json(&rep)).expect("bench JSON parses");
+        for key in ["moment_ns_per_eval", "grasps", "machine", "runs"] {
+            assert_eq!(printed.get(key), v.get(key), "{key}");
+        }
+        let t = &printed["targets"][0];
+        assert_eq!(t["figure"], "M(theta), two contacts");
+        assert_eq!(t["measured"], 40.0);
+        assert_eq!(t["relation"], "<=");
+        assert_eq!(t["bound"], 50.0);
+        assert_eq!(t["unit"], "ns");
+        assert_eq!(t["met"], true);
+        assert_eq!(printed["targets"].as_array().map(Vec::len), Some(4));
+    }
+
+    /// A report whose every figure is `x` (the ratios too), with grasp
+    /// sizes `ns`.
+    fn report_of(x: f64, ns: &[usize]) -> BenchReport {
+        BenchReport {
+            moment_ns_per_eval: x,
+            sweep_parallel_speedup: x,
+            threads: 2,
+            atlas_parallel_speedup: x,
+            grasps: ns
+                .iter()
+                .map(|&n| GraspFigures {
+                    n,
+                    soft_us_per_step: x,
+                    rigid_us_per_step: x,
+                    ratio: x,
+                    soft_hooks_us_per_step: x,
+                    ratio_hooks: x,
+                })
+                .collect(),
+            dt_s: 1e-3,
+            machine: "m".into(),
+            f64_mul_ns: x,
+            runs: 1,
+        }
+    }
+
+    #[test]
+    fn several_runs_give_the_median_of_each_figure() {
+        // Four runs of 4, 1, 9 and 2: the median is 3 for every figure,
+        // not the mean (4), the first or the last run's, nor the middle
+        // two unsorted (5).
+        let mut runs: Vec<BenchReport> = [4.0, 1.0, 9.0, 2.0]
+            .iter()
+            .map(|&x| report_of(x, &[1, 1000]))
+            .collect();
+        runs[1].machine = "another".into();
+        let m = median_of(&runs).expect("four reports");
+        assert_eq!(m, {
+            let mut want = report_of(3.0, &[1, 1000]);
+            want.runs = 4;
+            want
+        });
+        // A size some run lacks: the median of the runs that have it
+        // (4, 1 and 9).
+        runs[3].grasps.truncate(1);
+        let m = median_of(&runs).expect("four reports");
+        assert_eq!(m.grasps[1].n, 1000);
+        assert_eq!(m.grasps[1].ratio, 4.0);
+        assert_eq!(m.grasps[0].ratio, 3.0);
+        // Medians of medians add up their runs.
+        let again = median_of(&[m.clone(), m]).expect("two reports");
+        assert_eq!(again.runs, 8);
+        assert_eq!(median_of(&[]), None);
+    }
+
+    #[test]
+    fn the_targets_say_which_figures_meet_them() {
+        let mut rep = report_of(0.0, &[1, 10, 1000]);
+        rep.moment_ns_per_eval = 50.0; // at the bound: met
+        rep.sweep_parallel_speedup = 1.79; // below 1.8: not met
+        rep.atlas_parallel_speedup = f64::NAN; // never met
+        rep.grasps[0].ratio = 1.0; // n = 1, at its bound: met
+        rep.grasps[1].ratio = 5.0; // n = 10 has no target
+        rep.grasps[2].ratio = 0.61; // n = 1000, above 0.6: not met
+        let t = targets(&rep);
+        let got: Vec<(&str, f64, bool)> = t
+            .iter()
+            .map(|t| (t.figure.as_str(), t.bound, t.met))
+            .collect();
+        assert_eq!(
+            got,
+            [
+                ("M(theta), two contacts", 50.0, true),
+                ("parallel sweep, 2 threads", 1.8, false),
+                ("atlas grid, 2 threads", 1.8, false),
+                ("soft/rigid, 1 grasp", 1.0, true),
+                ("soft/rigid, 1000 grasps", 0.6, false),
+            ]
+        );
+        assert_eq!(t[0].relation, Relation::AtMost);
+        assert_eq!(t[1].relation, Relation::AtLeast);
+        // Without the sizes, without their targets.
+        assert_eq!(targets(&report_of(0.0, &[10])).len(), 3);
+        // The text names each target and its verdict.
+        let shown = text(&rep);
+        assert!(shown.contains("targets (for medians;"), "{shown}");
+        let line = |name: &str| {
+            shown
+                .lines()
+                .skip_while(|l| !l.starts_with("targets"))
+                .find(|l| l.trim_start().starts_with(name))
+                .unwrap_or_else(|| panic!("no line for {name}: {shown}"))
+                .to_string()
+        };
+        assert!(line("M(theta), two contacts").ends_with("50.0 ns  <= 50 ns   met"));
+        assert!(line("parallel sweep").ends_with("1.79x  >= 1.8x    not met"));
+        assert!(line("soft/rigid, 1000 grasps").ends_with("0.610  <= 0.6     not met"));
+        rep.runs = 9;
+        assert!(text(&rep).contains("targets (each figure the median of 9 runs):"));
     }
 
     #[test]

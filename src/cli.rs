@@ -152,7 +152,8 @@ pub enum Command {
     },
     /// Measure the speed figures: M(theta) per evaluation, the parallel sweep
     /// and atlas, and soft against rigid grasps in Rapier for 1 to 1000
-    /// grasps, beside the CPU and a clock gauge (progress on standard error).
+    /// grasps, beside the CPU and a clock gauge, and say which performance
+    /// targets they meet (progress on standard error).
     Bench {
         /// Print the figures as JSON.
         #[arg(long)]
@@ -160,6 +161,15 @@ pub enum Command {
         /// Fewer repetitions: done in under 20 s.
         #[arg(long)]
         quick: bool,
+        /// Full runs, 1 to 100: each figure is then the median of N runs
+        /// (the targets are for medians).
+        #[arg(
+            long,
+            value_name = "N",
+            default_value_t = 1,
+            allow_hyphen_values = true
+        )]
+        runs: i64,
     },
     /// Draw a figure of the paper as SVG: moments, forces or the scene.
     Plot(crate::plot::PlotArgs),
@@ -409,18 +419,23 @@ pub fn execute(command: &Command, out: &mut dyn Write) -> Result<(), CliError> {
                 )
             }
         },
-        Command::Bench { json, quick } => {
-            // Progress on standard error (a full run takes minutes), the
-            // figures on standard output.
+        Command::Bench { json, quick, runs } => {
+            if !(1..=crate::bench::MAX_RUNS).contains(runs) {
+                return Err(InputError::new(
+                    "--runs",
+                    runs,
+                    format!("must be a whole number in [1, {}]", crate::bench::MAX_RUNS),
+                )
+                .into());
+            }
+            // Progress on standard error (a full run takes about a minute),
+            // the figures on standard output.
             let t0 = std::time::Instant::now();
-            let rep = crate::bench::run_with_progress(*quick, &mut |stage| {
+            let rep = crate::bench::run_many(*quick, *runs as usize, &mut |stage| {
                 eprintln!("bench [{:.0} s]: {stage}", t0.elapsed().as_secs_f64());
             });
             let text = if *json {
-                format!(
-                    "{}\n",
-                    serde_json::to_string_pretty(&rep).unwrap_or_default()
-                )
+                format!("{}\n", crate::bench::json(&rep))
             } else {
                 crate::bench::text(&rep)
             };

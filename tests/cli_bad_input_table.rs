@@ -1369,6 +1369,30 @@ fn rows() -> Vec<Row> {
             "object.inertia",
             "error: object.inertia = 6.666667e-20: the uniform-density default for this mass and shape must be in [1e-18, 1e21] kg*mm^2; give object.inertia",
         ),
+        cli(
+            "bench --runs 0",
+            &["bench", "--runs", "0"],
+            "--runs",
+            "error: --runs = 0: must be a whole number in [1, 100]",
+        ),
+        cli(
+            "bench --runs negative",
+            &["bench", "--runs", "-3"],
+            "--runs",
+            "error: --runs = -3: must be a whole number in [1, 100]",
+        ),
+        cli(
+            "bench --runs beyond 100",
+            &["bench", "--runs", "101"],
+            "--runs",
+            "error: --runs = 101: must be a whole number in [1, 100]",
+        ),
+        cli(
+            "bench --runs not whole",
+            &["bench", "--runs", "2.5"],
+            "--runs",
+            "error: invalid value '2.5' for '--runs <N>': invalid digit found in string",
+        ),
     ]
 }
 
