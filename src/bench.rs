@@ -87,6 +87,17 @@ pub enum Relation {
     AtLeast,
 }
 
+impl Relation {
+    /// `"<="` or `">="`, as the JSON writes it.
+    #[must_use]
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Self::AtMost => "<=",
+            Self::AtLeast => ">=",
+        }
+    }
+}
+
 /// One performance target of the README and whether a report meets it.
 /// The targets are for medians over runs: one run of a shared machine
 /// scatters around them (see `--runs`).
@@ -122,6 +133,10 @@ pub fn targets(rep: &BenchReport) -> Vec<Target> {
         bound,
         unit,
     };
+    let threads = match rep.threads {
+        1 => "1 thread".to_string(),
+        n => format!("{n} threads"),
+    };
     let mut t = vec![
         target(
             "M(theta), two contacts".into(),
@@ -131,14 +146,14 @@ pub fn targets(rep: &BenchReport) -> Vec<Target> {
             "ns",
         ),
         target(
-            format!("parallel sweep, {} threads", rep.threads),
+            format!("parallel sweep, {threads}"),
             rep.sweep_parallel_speedup,
             Relation::AtLeast,
             1.8,
             "x",
         ),
         target(
-            format!("atlas grid, {} threads", rep.threads),
+            format!("atlas grid, {threads}"),
             rep.atlas_parallel_speedup,
             Relation::AtLeast,
             1.8,
@@ -622,13 +637,14 @@ pub fn run_with_progress(quick: bool, progress: &mut dyn FnMut(&str)) -> BenchRe
 #[must_use]
 pub fn text(rep: &BenchReport) -> String {
     let mut o = format!(
-        "machine: {}\nf64 multiply, dependent: {:.3} ns (clock {:.2} GHz if it takes 4 cycles)\nM(theta), two contacts: {:.1} ns per evaluation\nparallel sweep: {:.2}x on {} threads; atlas grid {:.2}x\n\ngrasps  soft, groups [us/step/grasp]  soft, hooks  rigid  groups/rigid  hooks/rigid   (dt = {} s)\n",
+        "machine: {}\nf64 multiply, dependent: {:.3} ns (clock {:.2} GHz if it takes 4 cycles)\nM(theta), two contacts: {:.1} ns per evaluation\nparallel sweep: {:.2}x on {} thread{}; atlas grid {:.2}x\n\ngrasps  soft, groups [us/step/grasp]  soft, hooks  rigid  groups/rigid  hooks/rigid   (dt = {} s)\n",
         rep.machine,
         rep.f64_mul_ns,
         4.0 / rep.f64_mul_ns,
         rep.moment_ns_per_eval,
         rep.sweep_parallel_speedup,
         rep.threads,
+        if rep.threads == 1 { "" } else { "s" },
         rep.atlas_parallel_speedup,
         rep.dt_s
     );
@@ -652,10 +668,7 @@ pub fn text(rep: &BenchReport) -> String {
         o.push_str("\ntargets (for medians; one run scatters around them, --runs N gives the median of N):\n");
     }
     for t in targets(rep) {
-        let rel = match t.relation {
-            Relation::AtMost => "<=",
-            Relation::AtLeast => ">=",
-        };
+        let rel = t.relation.symbol();
         let (unit, digits) = match t.unit {
             "" => (String::new(), 3),
             "x" => ("x".to_string(), 2),
@@ -865,8 +878,17 @@ mod tests {
         );
         assert_eq!(t[0].relation, Relation::AtMost);
         assert_eq!(t[1].relation, Relation::AtLeast);
+        // The text and the JSON write a relation alike.
+        for r in [Relation::AtMost, Relation::AtLeast] {
+            assert_eq!(serde_json::to_value(r).ok(), Some(r.symbol().into()));
+        }
         // Without the sizes, without their targets.
-        assert_eq!(targets(&report_of(0.0, &[10])).len(), 3);
+        let mut one = report_of(0.0, &[10]);
+        one.threads = 1;
+        let t = targets(&one);
+        assert_eq!(t.len(), 3);
+        assert_eq!(t[1].figure, "parallel sweep, 1 thread");
+        assert!(text(&one).contains("x on 1 thread; atlas grid"));
         // The text names each target and its verdict.
         let shown = text(&rep);
         assert!(shown.contains("targets (for medians;"), "{shown}");
