@@ -92,6 +92,17 @@ pub fn show(x: f64) -> String {
     }
 }
 
+/// Formats a number so that typing it back gives the same `f64`: the
+/// shorter of the shortest round-trip decimal and scientific forms
+/// (`38.470588235294116`, `1e-7`). For numbers a message offers as the
+/// allowed value.
+#[must_use]
+pub fn show_exact(x: f64) -> String {
+    let plain = format!("{x}");
+    let sci = format!("{x:e}");
+    if sci.len() < plain.len() { sci } else { plain }
+}
+
 /// `Ok(x)` if `x` is finite and strictly positive.
 pub(crate) fn positive(field: &str, x: f64) -> Result<f64, InputError> {
     if x.is_finite() && x > 0.0 {
@@ -125,6 +136,27 @@ mod tests {
             e.to_string(),
             "contacts[1].phi0_deg = 190: must be in (0, 180)"
         );
+    }
+
+    #[test]
+    fn show_exact_round_trips() {
+        for x in [
+            38.470588235294116,
+            1e-7,
+            2.5e300,
+            -0.1,
+            153.43494882292202,
+            0.0,
+        ] {
+            let s = show_exact(x);
+            assert_eq!(s.parse::<f64>().unwrap(), x, "{s}");
+        }
+        // show() cuts long numbers to seven digits, which do not read back.
+        assert_ne!(
+            show(38.470588235294116).parse::<f64>().unwrap(),
+            38.470588235294116
+        );
+        assert_eq!(show_exact(100.0), "100");
     }
 
     #[test]

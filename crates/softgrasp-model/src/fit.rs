@@ -7,6 +7,7 @@
 
 use crate::error::{InputError, positive, show};
 use crate::fingertip::Fingertip;
+use crate::plausibility::{Warning, stiffness_warning};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -35,6 +36,10 @@ pub struct LineFit {
     /// Coefficient of determination, 1 − SS_res / SS_tot with SS_tot about
     /// the mean force (can be negative for a poor fit through the origin).
     pub r2: f64,
+    /// Standard error of `k` \[N/mm²\]: √(s² (AᵀA)⁻¹) with the residual
+    /// variance s² = SS_res / (n − 1) (one coefficient per line) and
+    /// AᵀA = Σ x² for the line through the origin.
+    pub std_error: f64,
 }
 
 /// The result of the Appendix B fit.
@@ -48,7 +53,21 @@ pub struct StiffnessFit {
     pub samples: usize,
 }
 
+/// The parameters of the fit, k_r and k_φ: no fewer samples are allowed.
+pub const PARAMETERS: usize = 2;
+
 impl StiffnessFit {
+    /// Warnings for coefficients out of any soft material's range
+    /// ([`PLAUSIBLE_STIFFNESS`](crate::plausibility::PLAUSIBLE_STIFFNESS)),
+    /// e.g. data in metres instead of mm.
+    #[must_use]
+    pub fn warnings(&self) -> Vec<Warning> {
+        [("k_r", self.radial.k), ("k_phi", self.shear.k)]
+            .into_iter()
+            .filter_map(|(f, k)| stiffness_warning(f, k))
+            .collect()
+    }
+
     /// The fitted fingertip of radius `radius` \[mm\].
     #[must_use]
     pub fn fingertip(&self, radius: f64) -> Fingertip {
@@ -92,12 +111,15 @@ fn line_fit(xy: &[(f64, f64)], what: &str) -> Result<LineFit, InputError> {
     } else {
         0.0
     };
+    // n ≥ PARAMETERS ≥ 2 by the caller's check, so n − 1 ≥ 1.
+    let dof = (n - 1.0).max(1.0);
     let fit = LineFit {
         k,
         rms: (ss_res / n).sqrt(),
         r2,
+        std_error: (ss_res / dof / sxx).sqrt(),
     };
-    if fit.k.is_finite() && fit.rms.is_finite() && fit.r2.is_finite() {
+    if fit.k.is_finite() && fit.rms.is_finite() && fit.r2.is_finite() && fit.std_error.is_finite() {
         Ok(fit)
     } else {
         Err(overflow())
@@ -105,8 +127,14 @@ fn line_fit(xy: &[(f64, f64)], what: &str) -> Result<LineFit, InputError> {
 }
 
 /// Fits k_r and k_φ to `samples` for a fingertip of radius `radius` \[mm\].
-/// Each sample must have 0 < δ_r < r, 0 < φ < π and −π < δ_φ < π; errors
-/// name the sample. A fit whose sums overflow `f64` is an error too.
+///
+/// The radius has no default: (14) scales with r³, so a wrong radius moves
+/// k_φ without spoiling the fit's R². Each sample must have 0 < δ_r < r,
+/// 0 < φ < π and −π < δ_φ < π; errors name the sample. A fit whose sums
+/// overflow `f64` is an error too, and so are fewer samples than the
+/// [`PARAMETERS`] (one sample fits any coefficient, with no residual to
+/// judge it by). Coefficients out of a soft material's range are
+/// [`StiffnessFit::warnings`], not errors.
 pub fn fit_stiffness(samples: &[Sample], radius: f64) -> Result<StiffnessFit, InputError> {
     positive("radius", radius)?;
     if samples.is_empty() {
@@ -164,9 +192,22 @@ pub fn fit_stiffness(samples: &[Sample], radius: f64) -> Result<StiffnessFit, In
             .unwrap_or(0.0);
         shear.push((x, s.f_phi));
     }
-    Ok(StiffnessFit {
+    let fit = StiffnessFit {
         radial: line_fit(&radial, "k_r")?,
         shear: line_fit(&shear, "k_phi")?,
         samples: samples.len(),
-    })
+    };
+    // After the per-sample checks and the lines, so that a bad sample or a
+    // regressor without information is reported as such first.
+    if samples.len() < PARAMETERS {
+        return Err(InputError::new(
+            "data",
+            format!("{} sample", samples.len()),
+            format!(
+                "needs at least {PARAMETERS} samples (k_r and k_phi): one sample fits any \
+                 coefficient exactly and leaves no residual to judge it by"
+            ),
+        ));
+    }
+    Ok(fit)
 }

@@ -34,7 +34,7 @@ pub struct ReleasePrediction {
 }
 
 /// Everything the closed form says at one θ.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct GraspState {
     /// Object rotation θ \[rad\].
     pub theta: f64,
@@ -92,19 +92,32 @@ impl Grasp {
     /// Everything at θ \[rad\].
     #[must_use]
     pub fn state(&self, theta: f64) -> GraspState {
+        let mut out = GraspState {
+            contacts: Vec::with_capacity(self.contacts.len()),
+            ..GraspState::default()
+        };
+        self.state_in(theta, &mut out);
+        out
+    }
+
+    /// [`Grasp::state`] at θ \[rad\], written into `out`: a caller that
+    /// evaluates many θ reuses one state and allocates nothing per angle.
+    /// The values are those of [`Grasp::state`], bit for bit.
+    pub fn state_in(&self, theta: f64, out: &mut GraspState) {
         let (s, c) = theta.sin_cos();
-        let contacts: Vec<ContactState> = self
-            .contacts
-            .iter()
-            .map(|k| k.state_sc(theta, s, c))
-            .collect();
-        let moments = moments_of(&self.contacts, &contacts);
-        GraspState {
-            theta,
-            contacts,
-            moments,
-            valid: self.range.contains(theta),
-        }
+        self.state_in_sc(theta, s, c, out);
+    }
+
+    /// [`Grasp::state_in`] with sin θ and cos θ given, for a caller that
+    /// needs them for more than the state.
+    pub fn state_in_sc(&self, theta: f64, sin_t: f64, cos_t: f64, out: &mut GraspState) {
+        let (s, c) = (sin_t, cos_t);
+        out.theta = theta;
+        out.contacts.clear();
+        out.contacts
+            .extend(self.contacts.iter().map(|k| k.state_sc(theta, s, c)));
+        out.moments = moments_of(&self.contacts, &out.contacts);
+        out.valid = self.range.contains(theta);
     }
 
     /// M_r, M_φ and M at θ \[rad\], when every contact's force is defined
@@ -169,6 +182,119 @@ impl Grasp {
         self.moment_derivative(0.0).map(|d| -d)
     }
 
+    /// K about any θ \[rad\] of the valid range: −dM/dθ there \[N·mm/rad\].
+    /// About an equilibrium θ* (see [`Self::equilibrium_angle`]) it is the
+    /// stiffness of small oscillations about θ*.
+    #[must_use]
+    pub fn stiffness_at(&self, theta: f64) -> Option<f64> {
+        self.moment_derivative(theta).map(|d| -d)
+    }
+
+    /// Period 2π √(I / K(θ)) \[s\] of small oscillations about θ \[rad\] for
+    /// an inertia \[kg·mm²\]; meaningful about an equilibrium. `None`
+    /// unless K(θ) > 0.
+    #[must_use]
+    pub fn small_oscillation_period_at(&self, inertia: f64, theta: f64) -> Option<f64> {
+        period(self.stiffness_at(theta)?, inertia)
+    }
+
+    /// θ* \[rad\]: the root of M(θ) = 0 (25) in the valid range nearest to
+    /// θ = 0, or `None` when M keeps one sign there.
+    ///
+    /// M is continuous inside the range (every contact touches, 0 < φ < π),
+    /// so a sign change between two of [`EQUILIBRIUM_SAMPLES`] equally
+    /// spaced interior points brackets a root; bisection of the closed form
+    /// then narrows the bracket to adjacent `f64`s. Two roots closer than
+    /// one cell (range width / samples) cancel and are not seen. M(0) = 0
+    /// exactly gives 0.
+    #[must_use]
+    pub fn equilibrium_angle(&self) -> Option<f64> {
+        let m0 = self.moment(0.0)?;
+        if m0 == 0.0 {
+            return Some(0.0);
+        }
+        let r = self.range;
+        let n = EQUILIBRIUM_SAMPLES;
+        let at = |k: usize| r.lo.theta + r.width() * (k as f64 + 0.5) / n as f64;
+        // Sample points with θ = 0 among them, so a root is bracketed from 0.
+        let mut pts: Vec<f64> = (0..n).map(at).filter(|t| r.contains(*t)).collect();
+        if r.contains(0.0) {
+            pts.push(0.0);
+        }
+        pts.sort_by(f64::total_cmp);
+        let vals: Vec<(f64, f64)> = pts
+            .iter()
+            .filter_map(|&t| self.moment(t).map(|m| (t, m)))
+            .collect();
+        let mut best: Option<(f64, f64)> = None;
+        for w in vals.windows(2) {
+            let ((a, ma), (b, mb)) = (w[0], w[1]);
+            if ma == 0.0 {
+                best = nearer(best, (a, a));
+            } else if (ma < 0.0) != (mb < 0.0) && mb != 0.0 {
+                best = nearer(best, (a, b));
+            }
+        }
+        if let Some(&(t, m)) = vals.last() {
+            if m == 0.0 {
+                best = nearer(best, (t, t));
+            }
+        }
+        let (mut a, mut b) = best?;
+        let pos_at_a = self.moment(a)? > 0.0;
+        for _ in 0..200 {
+            let mid = 0.5 * (a + b);
+            if mid <= a || mid >= b {
+                break;
+            }
+            match self.moment(mid) {
+                Some(0.0) => return Some(mid),
+                Some(m) if (m > 0.0) == pos_at_a => a = mid,
+                Some(_) => b = mid,
+                None => return None,
+            }
+        }
+        let (ma, mb) = (self.moment(a)?.abs(), self.moment(b)?.abs());
+        Some(if ma <= mb { a } else { b })
+    }
+
+    /// The same grasp with θ \[rad\] as its new reference: each contact's
+    /// state at θ (δ_r, φ, δ_φ, and the contact's tangent coordinate as l)
+    /// becomes its preload, and its face normal turns by θ. The finger
+    /// centres C_i stay where they are, so M of the result at θ′ is M of
+    /// this grasp at θ + θ′ (the closed form (28)–(37) follows the contact
+    /// from any starting state). With θ = θ* every verdict of
+    /// [`crate::stability::report`] on the result is a verdict about θ*.
+    /// Errors name the contact when θ is outside the valid range.
+    pub fn rebased(&self, theta: f64) -> Result<Grasp, InputError> {
+        let state = self.state(theta);
+        let setups = self
+            .contacts
+            .iter()
+            .zip(&state.contacts)
+            .enumerate()
+            .map(|(i, (k, st))| {
+                let (Some(phi), Some(delta_phi)) = (st.phi, st.delta_phi) else {
+                    return Err(InputError::new(
+                        format!("contacts[{i}]"),
+                        "",
+                        format!("has no state at theta = {theta} rad to rebase on"),
+                    ));
+                };
+                let s = k.setup();
+                Ok(ContactSetup {
+                    l: st.lever,
+                    phi0: phi,
+                    delta_r0: st.delta_r,
+                    delta_phi0: delta_phi,
+                    face_angle: s.face_angle + theta,
+                    ..*s
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Grasp::new(&setups)
+    }
+
     /// Period of small oscillations, 2π √(I / K) \[s\], for an inertia I
     /// \[kg·mm²\] about the COM. `None` unless K > 0 (and the period is
     /// finite).
@@ -176,9 +302,7 @@ impl Grasp {
     /// Units: I/K is in kg·mm²/(N·mm) = 10⁻³ s².
     #[must_use]
     pub fn small_oscillation_period(&self, inertia: f64) -> Option<f64> {
-        let k = self.stiffness()?;
-        let t = std::f64::consts::TAU * (1e-3 * inertia / k).sqrt();
-        (k > 0.0 && inertia > 0.0 && t.is_finite()).then_some(t)
+        period(self.stiffness()?, inertia)
     }
 
     /// Potential energy V(θ) = −∫₀^θ M(θ′) dθ′ \[N·mm\], by 8-point
@@ -278,6 +402,26 @@ impl Grasp {
                 }
             })
             .collect()
+    }
+}
+
+/// Number of equally spaced interior points on which
+/// [`Grasp::equilibrium_angle`] looks for a sign change of M.
+pub const EQUILIBRIUM_SAMPLES: usize = 2001;
+
+/// 2π √(I / K) \[s\] for K \[N·mm/rad\] > 0 and I \[kg·mm²\] > 0 (I/K is
+/// in 10⁻³ s²).
+fn period(k: f64, inertia: f64) -> Option<f64> {
+    let t = std::f64::consts::TAU * (1e-3 * inertia / k).sqrt();
+    (k > 0.0 && inertia > 0.0 && t.is_finite()).then_some(t)
+}
+
+/// The bracket of `cand` or `best`, whichever lies nearer to θ = 0.
+fn nearer(best: Option<(f64, f64)>, cand: (f64, f64)) -> Option<(f64, f64)> {
+    let d = |b: (f64, f64)| b.0.abs().min(b.1.abs());
+    match best {
+        Some(b) if d(b) <= d(cand) => Some(b),
+        _ => Some(cand),
     }
 }
 

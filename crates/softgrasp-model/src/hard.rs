@@ -6,7 +6,7 @@
 //! contact, f_i \[N\] the force on the object, n_i the outward face normal.
 
 use crate::vec2::Vec2;
-use crate::verdict::Verdict;
+use crate::verdict::{Margin, UNIT_ROUNDOFF, Verdict};
 use serde::{Deserialize, Serialize};
 
 /// Standard gravity g \[m/s²\], used for the weight m g in (2).
@@ -37,7 +37,14 @@ pub struct EquilibriumResidual {
 /// (2)–(3): net force with the weight of `mass` \[kg\], and net moment.
 #[must_use]
 pub fn equilibrium_residual(contacts: &[HardContact], mass: f64) -> EquilibriumResidual {
-    let mut force = Vec2::new(0.0, -mass * STANDARD_GRAVITY);
+    equilibrium_residual_with(contacts, Vec2::new(0.0, -mass * STANDARD_GRAVITY))
+}
+
+/// (2)–(3) with any weight \[N\] (object frame at θ = 0): Σ f_i + weight and
+/// Σ \[p_i ×\] f_i. The weight acts at the COM and adds no moment.
+#[must_use]
+pub fn equilibrium_residual_with(contacts: &[HardContact], weight: Vec2) -> EquilibriumResidual {
+    let mut force = weight;
     let mut moment = 0.0;
     for c in contacts {
         force = force + c.force;
@@ -50,9 +57,17 @@ pub fn equilibrium_residual(contacts: &[HardContact], mass: f64) -> EquilibriumR
 /// the forces f_i held invariant while the object turns by θ \[rad\].
 #[must_use]
 pub fn moment(contacts: &[HardContact], theta: f64) -> f64 {
+    let (sin_t, cos_t) = theta.sin_cos();
+    moment_sc(contacts, sin_t, cos_t)
+}
+
+/// [`moment`] with sin θ and cos θ given, for a caller that has them already
+/// (the same operations, so the same value bit for bit).
+#[must_use]
+pub fn moment_sc(contacts: &[HardContact], sin_t: f64, cos_t: f64) -> f64 {
     contacts
         .iter()
-        .map(|c| c.point.rotated(theta).cross(c.force))
+        .map(|c| c.point.rotated_sc(sin_t, cos_t).cross(c.force))
         .sum()
 }
 
@@ -77,11 +92,24 @@ pub struct Theorem1Evidence {
 }
 
 /// Theorem 1, (9): the hard-finger grasp is moment stable iff Σ p_iᵀ f_i > 0
-/// (given (3), so that (8) holds).
+/// (given (3), so that (8) holds). A sum within its rounding bound of 0 (a
+/// grasp without preload, or one whose terms cancel exactly) is
+/// [`Verdict::AtBoundary`].
 #[must_use]
 pub fn theorem1(contacts: &[HardContact]) -> Verdict<Theorem1Evidence> {
     let s = sum_p_dot_f(contacts);
-    Verdict::from_bool(s > 0.0, Theorem1Evidence { sum_p_dot_f: s })
+    // A sum of 2n products has rounding at most 2n u Σ|p_x f_x| + |p_y f_y|
+    // (to first order); the forces and points themselves carry a few u
+    // each from (13)-(14) and the face geometry, hence 2n + 8.
+    let terms: f64 = contacts
+        .iter()
+        .map(|c| (c.point.x * c.force.x).abs() + (c.point.y * c.force.y).abs())
+        .sum();
+    let bound = (2.0 * contacts.len() as f64 + 8.0) * UNIT_ROUNDOFF * terms;
+    Verdict::from_margins(
+        &[Margin { margin: s, bound }],
+        Theorem1Evidence { sum_p_dot_f: s },
+    )
 }
 
 /// Evidence for the per-contact condition (10).

@@ -64,6 +64,36 @@
 //! COM this gives dφ/dθ = 1 + h / r_a, (34)–(37). [`world`] integrates the law
 //! numerically; [`SoftContact`] uses its closed form.
 //!
+//! # The rolling law in a simulator
+//!
+//! Where both bodies move, a simulator steps the law of the previous section
+//! contact by contact:
+//!
+//! - s is the contact point's coordinate along the object's boundary,
+//!   measured in the OBJECT's frame; Δs its change over the step (across a
+//!   vertex, the arc length along the boundary);
+//! - the material angle changes by Δφ = −Δs / (r − δ_r), (24)/(32)
+//!   ([`rolling::rolling_step`]);
+//! - ψ is the polar angle of the contact direction in the FINGER's frame,
+//!   and the shear is δ_φ = φ − ψ.
+//!
+//! Checks: a finger rolling without slip on a resting object leaves δ_φ
+//! unchanged; a finger sliding (and sticking) along it shears it; fixed
+//! fingers and the object turning about its COM give dφ/dθ = 1 + h / r_a,
+//! which is (34)–(37) exactly. Contact loss (δ_r ≤ 0) ends the contact; a
+//! new contact starts with δ_φ = 0 unless a scene sets it.
+//!
+//! Two extensions of the paper make the law usable in a simulation:
+//!
+//! - near the fingertip's base (φ → 0 or π) the shear law (14) is evaluated
+//!   at φ held [`fingertip::BASE_MARGIN`] inside (0, π)
+//!   ([`fingertip::regularised_phi`]);
+//! - a Coulomb limit |F_φ| ≤ μ F_r lets the contact slip
+//!   ([`fingertip::friction_cap`]); the paper leaves slip to future work.
+//!
+//! A simulator's step size follows from the contact's stiffness,
+//! [`Fingertip::contact_stiffness`].
+//!
 //! # Where this crate departs from the printed paper
 //!
 //! - (37) prints the increment only. The state is
@@ -78,28 +108,93 @@
 //!   way the force must tilt.
 //! - Section II's sentence swaps h and l; (12), (17) and the examples need the
 //!   reading above.
+//! - Example 3: (18) gives L = √(80² + 18²) = 82.0 mm; the paper prints 81.2.
+//!   The crate uses (18).
+//! - The examples' initial states give M(0) = 0 but do not balance forces:
+//!   in all three, both shear forces push the object along −y, and (15) has
+//!   no gravity term. A faithful simulation locks the object's translation,
+//!   the paper's own assumption ("the object is only rotated around the
+//!   center of mass").
+//! - Hard finger, example 1: with the example's own forces at θ = 0,
+//!   Σ pᵀf = −781 N·mm < 0, so (9) fails and M_h restores nothing, while the
+//!   text says "all moments are the restoring forces". Example 2 (−166 N·mm,
+//!   M_h destabilising) agrees with the text. The crate reports what the
+//!   equations give.
+//! - The prose of Fig. 9/11 names which of F_r1, F_r2 grows for θ > 0; the
+//!   equations give the other one. Again the equations rule.
+//!
+//! # Reference values
+//!
+//! The closed form and the world-geometry evaluator ([`world`]) agree on
+//! these to 1e-9 N·mm. Scenes: r = 10 mm, k_r = 0.377, k_φ = 0.166 N/mm²,
+//! δ_r(0) = 2 mm. Example 1: l = (50, −50), h = 50, φ(0) = 90°,
+//! δ_φ(0) = (+10°, −10°). Example 2: l = (−50, 50), otherwise as example 1.
+//! Example 3: l = (80, −80), h = 10, φ(0) = (30°, 150°), δ_φ(0) = (+6°, −6°).
+//! M_h takes the θ = 0 soft-finger forces as the invariant hard-finger
+//! forces, (6).
+//!
+//! | scene | θ \[deg\] | M \[N·mm\] | M_r | M_φ | M_h | F_r1 \[N\] | F_φ1 \[N\] |
+//! |---|---|---|---|---|---|---|---|
+//! | ex1 | −1 | 590.239 | 426.670 | 163.569 | −13.633 | 9.8336 | 1.1759 |
+//! | ex1 | 0.5 | −291.873 | −211.966 | −79.908 | 6.817 | 2.9041 | 3.8090 |
+//! | ex1 | 2 | −1235.606 | −875.240 | −360.366 | 27.262 | 0.0999 | 5.5211 |
+//! | ex2 | 1 | −659.099 | −426.670 | −232.429 | 2.903 | 9.8336 | 5.7834 |
+//! | ex3 | 0.5 | −530.199 | −531.011 | 0.812 | 5.462 | 2.0095 | 3.2640 |
+//! | ex3 | −1 | 1062.786 | 1064.043 | −1.257 | −10.924 | 13.6829 | 3.3164 |
+//!
+//! The valid ranges from (40) and 0 < φ < π are about ±2.3° for examples 1
+//! and 2 and ±1.44° for example 3; beyond them one finger loses contact.
+//!
+//! Rotation alone: I = m (w² + H²) / 12 (example 1: 6.1e-4 kg·m²), and small
+//! oscillations have ω = √(−M′(0) / I). For example 1 the period is about
+//! 26.9 ms (a value of M′(0) = −33.8 N·m/rad, sometimes quoted, would give
+//! 26.7 ms; the model's 33.32 gives 26.9). An explicit force step therefore
+//! needs dt well under 1 ms.
 //!
 //! `softgrasp paper` writes a report that compares every claim of the
 //! paper's section IV with these equations.
+//!
+//! # Beyond the paper: balance, equilibrium, rounding, plausibility
+//!
+//! - [`balance()`] solves the preloads δ_r(0) (all but the first contact,
+//!   whose δ_r(0) is the grip) and δ_φ(0) (every contact) that make
+//!   (15)–(16) hold with the object's weight m g at θ = 0; three or more
+//!   contacts change least in the norm of
+//!   [`balance::LEAST_CHANGE_NORM`].
+//! - When M(0) ≠ 0 the grasp is not at rest at θ = 0:
+//!   [`Grasp::equilibrium_angle`] finds θ* with M(θ*) = 0 in the valid range,
+//!   and [`Grasp::rebased`] turns θ* into the reference, so that
+//!   [`stability::report`] gives K, the period and every verdict about θ*
+//!   ([`stability::MomentEquilibrium`]).
+//! - A verdict whose deciding number lies within its rounding bound of the
+//!   threshold is [`Verdict::AtBoundary`], with the bound.
+//! - [`plausibility::scene_warnings`] and [`fit::StiffnessFit::warnings`]
+//!   list input that is valid but looks like a mistake (mm typed as m,
+//!   degrees as radians, …) as [`Warning`]s.
 
 #![warn(missing_docs)]
 
+pub mod balance;
 pub mod contact;
 pub mod error;
 pub mod fingertip;
 pub mod fit;
 pub mod grasp;
 pub mod hard;
+pub mod plausibility;
+pub mod rolling;
 pub mod scene;
 pub mod stability;
 pub mod vec2;
 pub mod verdict;
 pub mod world;
 
+pub use balance::{Balanced, Gravity, balance};
 pub use contact::{Bound, ContactSetup, ContactState, RangeEnd, Regime, SoftContact, ValidRange};
 pub use error::InputError;
-pub use fingertip::{ContactForces, Fingertip, ForceDomain, ForceJacobian};
+pub use fingertip::{ContactForces, Fingertip, ForceDomain, ForceJacobian, Slip};
 pub use grasp::{Grasp, GraspState, Moments};
+pub use plausibility::{Warning, scene_warnings};
 pub use scene::{PRESETS, Scene, SceneFile};
 pub use vec2::Vec2;
 pub use verdict::Verdict;

@@ -25,11 +25,12 @@
 //! | `object.polygon` | CCW vertices `[\[x, y\], …]` \[mm\] relative to the COM, replacing the rectangle | strictly convex, COM inside, each coordinate in [−1e6, 1e6] |
 //! | `object.inertia` | about the COM \[kg·mm²\] | in [1e-18, 1e21]; default: uniform density over the shape, which must lie in the same range |
 //! | `contacts[i].l` | offset along the face tangent t = k × n \[mm\] | inside the face, in [−1e6, 1e6] |
-//! | `contacts[i].h` | distance of the face from the COM \[mm\] | in (0, 1e6], and the face's actual distance |
+//! | `contacts[i].h` | distance of the face from the COM \[mm\] | in (0, 1e6], and the face's actual distance to 1e-5 relative (a value printed to six digits passes; the face's own is used); optional with `object.polygon`, which fixes it (a rectangle's faces are placed by the contacts' h) |
 //! | `contacts[i].phi0_deg` | φ(0) \[deg\] | in (0, 180), at least 1e-9 from either end |
 //! | `contacts[i].delta_r0` | δ_r(0) \[mm\] | in [0, r) |
 //! | `contacts[i].delta_phi0_deg` | δ_φ(0) \[deg\] | in (−180, 180) |
-//! | `contacts[i].face_deg` | direction of the face's outward normal at θ = 0 \[deg\] | default 0 for the first contact, 180 for the second; required for more |
+//! | `contacts[i].face_deg` | direction of the face's outward normal at θ = 0 \[deg\] | an edge's normal to 1e-3 deg (a value printed to six digits passes; the edge's own is used); default 0 for the first contact, 180 for the second; required for more unless `face` is given |
+//! | `contacts[i].face` | the face by index: edge k runs from vertex k to k + 1; a rectangle's faces are 0 right, 1 top, 2 left, 3 bottom | an edge of the outline; with `face_deg` too, the two must agree |
 //! | `contacts[i].finger` | this contact's own fingertip | as `finger` |
 //! | `contacts[i].mu` | friction coefficient μ | ≥ 0 |
 //!
@@ -45,7 +46,7 @@
 //! inertia stay normal numbers in the simulator's `f32` SI units.
 
 use crate::contact::ContactSetup;
-use crate::error::{InputError, finite, positive, show};
+use crate::error::{InputError, finite, positive, show, show_exact};
 use crate::fingertip::Fingertip;
 use crate::grasp::Grasp;
 use crate::vec2::Vec2;
@@ -94,8 +95,10 @@ pub struct ObjectSpec {
 pub struct ContactSpec {
     /// l \[mm\].
     pub l: f64,
-    /// h \[mm\].
-    pub h: f64,
+    /// h \[mm\]; may be left out where the outline fixes it (see the
+    /// [module docs](self)).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub h: Option<f64>,
     /// φ(0) \[deg\].
     pub phi0_deg: f64,
     /// δ_r(0) \[mm\].
@@ -105,6 +108,10 @@ pub struct ContactSpec {
     /// Direction of the face's outward normal \[deg\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub face_deg: Option<f64>,
+    /// The face by index instead: edge k of the outline, from vertex k to
+    /// vertex k + 1 (a rectangle: 0 right, 1 top, 2 left, 3 bottom).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub face: Option<usize>,
     /// This contact's own fingertip.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub finger: Option<Fingertip>,
@@ -114,7 +121,13 @@ pub struct ContactSpec {
 }
 
 /// A validated scene: the object as a polygon and the contacts in model units.
+///
+/// As JSON the contacts' angles carry their unit in their names
+/// (`phi0_rad`, `delta_phi0_rad`, `face_angle_rad`; the names without it
+/// are read too), and the closed-form grasp, which follows from the
+/// contacts, is rebuilt on reading instead of written.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(into = "SceneRepr", try_from = "SceneRepr")]
 pub struct Scene {
     /// Label.
     pub name: String,
@@ -132,6 +145,84 @@ pub struct Scene {
     /// The file the scene came from.
     pub spec: SceneFile,
     grasp: Grasp,
+}
+
+/// A contact as a [`Scene`] writes it: a [`ContactSetup`] whose angles say
+/// their unit (serde's mirror of the type, so its fields are listed once).
+#[derive(Serialize, Deserialize)]
+#[serde(remote = "ContactSetup", deny_unknown_fields)]
+struct ContactJson {
+    fingertip: Fingertip,
+    l: f64,
+    h: f64,
+    #[serde(rename = "phi0_rad", alias = "phi0")]
+    phi0: f64,
+    delta_r0: f64,
+    #[serde(rename = "delta_phi0_rad", alias = "delta_phi0")]
+    delta_phi0: f64,
+    #[serde(rename = "face_angle_rad", alias = "face_angle")]
+    face_angle: f64,
+    face_extent: Option<(f64, f64)>,
+    mu: Option<f64>,
+}
+
+/// One contact in a [`SceneRepr`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct ContactRepr(#[serde(with = "ContactJson")] ContactSetup);
+
+/// A [`Scene`] as JSON (unknown fields, such as the `grasp` that earlier
+/// versions wrote, are ignored).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct SceneRepr {
+    name: String,
+    mass: f64,
+    inertia: f64,
+    polygon: Vec<Vec2>,
+    contacts: Vec<ContactRepr>,
+    contact_edges: Vec<usize>,
+    spec: SceneFile,
+}
+
+impl From<Scene> for SceneRepr {
+    fn from(s: Scene) -> Self {
+        SceneRepr {
+            name: s.name,
+            mass: s.mass,
+            inertia: s.inertia,
+            polygon: s.polygon,
+            contacts: s.contacts.into_iter().map(ContactRepr).collect(),
+            contact_edges: s.contact_edges,
+            spec: s.spec,
+        }
+    }
+}
+
+impl TryFrom<SceneRepr> for Scene {
+    type Error = InputError;
+
+    fn try_from(r: SceneRepr) -> Result<Self, InputError> {
+        let contacts: Vec<ContactSetup> = r.contacts.into_iter().map(|c| c.0).collect();
+        if r.contact_edges.len() != contacts.len()
+            || r.contact_edges.iter().any(|&e| e >= r.polygon.len())
+        {
+            return Err(InputError::new(
+                "contact_edges",
+                "",
+                "must name one edge of the polygon per contact",
+            ));
+        }
+        let grasp = Grasp::new(&contacts)?;
+        Ok(Scene {
+            name: r.name,
+            mass: r.mass,
+            inertia: r.inertia,
+            polygon: r.polygon,
+            contacts,
+            contact_edges: r.contact_edges,
+            spec: r.spec,
+            grasp,
+        })
+    }
 }
 
 /// The paper's examples 1–3 (section IV), as scene files.
@@ -225,11 +316,21 @@ fn check_fingertip(f: &Fingertip) -> Result<(), InputError> {
 }
 
 /// Relative tolerance for "equal" lengths typed in a file (a width against
-/// two h, a contact's h against its edge).
+/// two h, a contact's h against its edge) that are used as typed.
 const LENGTH_TOL: f64 = 1e-9;
-/// Tolerance for a polygon edge's normal against `face_deg` \[rad\]: vertices
-/// typed to ~9 digits give normals good to ~1e-9 rad.
+/// Tolerance for a polygon edge's normal against `face_deg` \[rad\] within
+/// which the typed angle is used as it is: vertices typed to ~9 digits give
+/// normals good to ~1e-9 rad.
 const ANGLE_TOL: f64 = 1e-7;
+/// Relative tolerance within which a contact's h still names its face's
+/// distance, which is then used instead: `softgrasp check` prints lengths
+/// to six significant digits, at most 5e-6 relative from the value, and a
+/// user copies what is printed.
+const PRINTED_LENGTH_TOL: f64 = 1e-5;
+/// Tolerance \[deg\] within which `face_deg` still names an edge's normal,
+/// which is then used instead: six significant digits of an angle below
+/// 360° are at most 5e-4° from it.
+const PRINTED_ANGLE_TOL_DEG: f64 = 1e-3;
 
 impl Scene {
     /// Parses and validates scene JSON. The error names the field.
@@ -310,9 +411,14 @@ impl Scene {
             .zip(&setups)
             .map(|(c, s)| c.face_deg.unwrap_or_else(|| s.face_angle.to_degrees()))
             .collect();
+        let typed = Typed {
+            deg: typed_deg,
+            face: spec.contacts.iter().map(|c| c.face).collect(),
+            h: spec.contacts.iter().map(|c| c.h).collect(),
+        };
         let (polygon, edges) = match &obj.polygon {
-            None => rectangle(obj, &typed_deg, &mut setups)?,
-            Some(v) => polygon(obj, v, &typed_deg, &mut setups)?,
+            None => rectangle(obj, &typed, &mut setups)?,
+            Some(v) => polygon(obj, v, &typed, &mut setups)?,
         };
         let inertia = match obj.inertia {
             Some(i) => positive_within("object.inertia", i, MIN_INERTIA, MAX_INERTIA, "kg*mm^2")?,
@@ -424,7 +530,12 @@ fn contact_setup(spec: &SceneFile, i: usize, c: &ContactSpec) -> Result<ContactS
         }
     };
     finite_at_most("l", c.l, MAX_LENGTH, "mm")?;
-    positive_at_most("h", c.h, MAX_LENGTH, "mm")?;
+    // A missing h is NaN only until the outline fills it in (rectangle(),
+    // polygon()); nothing reads it before.
+    let h = match c.h {
+        Some(h) => positive_at_most("h", h, MAX_LENGTH, "mm")?,
+        None => f64::NAN,
+    };
     finite("phi0_deg", c.phi0_deg)?;
     if !(c.phi0_deg > 0.0 && c.phi0_deg < 180.0) {
         return Err(InputError::new(
@@ -457,11 +568,13 @@ fn contact_setup(spec: &SceneFile, i: usize, c: &ContactSpec) -> Result<ContactS
             "must be in (-180, 180)",
         ));
     }
-    let face_deg = match (c.face_deg, i) {
-        (Some(d), _) => finite("face_deg", d)?,
-        (None, 0) => 0.0,
-        (None, 1) => 180.0,
-        (None, _) => {
+    // A face given by index alone gets its angle from the outline.
+    let face_deg = match (c.face_deg, c.face, i) {
+        (Some(d), _, _) => finite("face_deg", d)?,
+        (None, Some(_), _) => f64::NAN,
+        (None, None, 0) => 0.0,
+        (None, None, 1) => 180.0,
+        (None, None, _) => {
             return Err(InputError::new(
                 "face_deg",
                 "",
@@ -481,7 +594,7 @@ fn contact_setup(spec: &SceneFile, i: usize, c: &ContactSpec) -> Result<ContactS
     Ok(ContactSetup {
         fingertip,
         l: c.l,
-        h: c.h,
+        h,
         phi0: c.phi0_deg.to_radians(),
         delta_r0: c.delta_r0,
         delta_phi0: c.delta_phi0_deg.to_radians(),
@@ -502,13 +615,47 @@ fn same_length(a: f64, b: f64) -> bool {
     (a - b).abs() <= LENGTH_TOL * a.abs().max(b.abs()).max(1.0)
 }
 
+fn printed_length(a: f64, b: f64) -> bool {
+    (a - b).abs() <= PRINTED_LENGTH_TOL * a.abs().max(b.abs())
+}
+
 /// The rectangle of a scene without a polygon; sets each contact's face
 /// extent and returns the outline and each contact's edge.
+/// What each contact's file says about its face: `face_deg` as typed (or
+/// defaulted), `face` and `h`.
+struct Typed {
+    deg: Vec<f64>,
+    face: Vec<Option<usize>>,
+    h: Vec<Option<f64>>,
+}
+
+/// The error for a `face` index that the outline does not have.
+fn no_such_face(i: usize, k: usize, n: usize, what: &str) -> InputError {
+    InputError::new(
+        format!("contacts[{i}].face"),
+        k,
+        format!("must be an edge index in 0..={} ({what})", n - 1),
+    )
+}
+
+/// The error for `face` and `face_deg` that name different faces.
+fn faces_disagree(i: usize, k: usize, deg: f64, normal: f64) -> InputError {
+    InputError::new(
+        format!("contacts[{i}].face_deg"),
+        show_exact(deg),
+        format!(
+            "names another face than contacts[{i}].face = {k}, whose outward normal is at {} deg",
+            show_deg(normal)
+        ),
+    )
+}
+
 fn rectangle(
     obj: &ObjectSpec,
-    typed_deg: &[f64],
+    typed: &Typed,
     setups: &mut [ContactSetup],
 ) -> Result<(Vec<Vec2>, Vec<usize>), InputError> {
+    let typed_deg = &typed.deg;
     let height = match obj.height {
         Some(h) => positive_at_most("object.height", h, 2.0 * MAX_LENGTH, "mm")?,
         None => {
@@ -524,17 +671,65 @@ fn rectangle(
     }
     // Face index k: outward normal at 90k degrees; 0 right, 1 top, 2 left, 3 bottom.
     let mut faces = Vec::with_capacity(setups.len());
-    for (i, s) in setups.iter().enumerate() {
-        let deg = s.face_angle.to_degrees();
-        let k = (deg / 90.0).round();
-        if (deg - 90.0 * k).abs() > 1e-9 {
-            return Err(InputError::new(
-                format!("contacts[{i}].face_deg"),
-                show(typed_deg[i]),
-                "a rectangle object has faces at 0, 90, 180 and 270 deg; give object.polygon for others",
-            ));
-        }
-        faces.push((k as usize) % 4);
+    for (i, s) in setups.iter_mut().enumerate() {
+        let by_deg = if s.face_angle.is_nan() {
+            None
+        } else {
+            let deg = s.face_angle.to_degrees();
+            let k = (deg / 90.0).round();
+            let off = (deg - 90.0 * k).abs();
+            if off > PRINTED_ANGLE_TOL_DEG {
+                return Err(InputError::new(
+                    format!("contacts[{i}].face_deg"),
+                    show(typed_deg[i]),
+                    "a rectangle object has faces at 0, 90, 180 and 270 deg; give object.polygon for others",
+                ));
+            }
+            if off > 1e-9 {
+                s.face_angle = (90.0 * k).to_radians();
+            }
+            Some((k as usize) % 4)
+        };
+        let face = match (typed.face[i], by_deg) {
+            (Some(k), _) if k >= 4 => {
+                return Err(no_such_face(
+                    i,
+                    k,
+                    4,
+                    "a rectangle: 0 right, 1 top, 2 left, 3 bottom",
+                ));
+            }
+            (Some(k), Some(d)) if k != d => {
+                return Err(faces_disagree(
+                    i,
+                    k,
+                    typed_deg[i],
+                    (90.0 * k as f64).to_radians(),
+                ));
+            }
+            (Some(k), None) => {
+                s.face_angle = (90.0 * k as f64).to_radians();
+                k
+            }
+            (_, Some(d)) => d,
+            (None, None) => {
+                return Err(InputError::new(
+                    format!("contacts[{i}].face_deg"),
+                    "",
+                    "missing: give face_deg or face",
+                ));
+            }
+        };
+        faces.push(face);
+    }
+    // A rectangle's faces come from the contacts' h; only a polygon fixes
+    // them all by itself.
+    if let Some(i) = typed.h.iter().position(Option::is_none) {
+        return Err(InputError::new(
+            format!("contacts[{i}].h"),
+            "",
+            "missing: this field is required",
+        ));
     }
     let side_h = |face: usize| -> Result<Option<f64>, InputError> {
         let mut found: Option<(usize, f64)> = None;
@@ -550,7 +745,7 @@ fn rectangle(
                         show(s.h),
                         format!(
                             "contacts on one face of a rectangle share its h, and contacts[{j}].h = {}",
-                            show(h)
+                            show_exact(h)
                         ),
                     ));
                 }
@@ -567,7 +762,7 @@ fn rectangle(
                     show(w),
                     format!(
                         "must equal the sum of the h of the faces at 0 and 180 deg, {} mm",
-                        show(r + l)
+                        show_exact(r + l)
                     ),
                 ));
             }
@@ -580,7 +775,7 @@ fn rectangle(
                 show(w),
                 format!(
                     "must exceed the h of the one side face in contact, {} mm",
-                    show(r)
+                    show_exact(r)
                 ),
             ));
         }
@@ -604,7 +799,7 @@ fn rectangle(
         Vec2::new(x0, y),
         Vec2::new(x0, -y),
     ];
-    finish_contacts(&polygon, &faces, setups)?;
+    finish_contacts(&polygon, &faces, &typed.h, setups)?;
     Ok((polygon, faces))
 }
 
@@ -613,6 +808,7 @@ fn rectangle(
 fn finish_contacts(
     polygon: &[Vec2],
     edges: &[usize],
+    typed_h: &[Option<f64>],
     setups: &mut [ContactSetup],
 ) -> Result<(), InputError> {
     for (i, (s, &e)) in setups.iter_mut().zip(edges).enumerate() {
@@ -621,16 +817,21 @@ fn finish_contacts(
         let t = d * (1.0 / d.norm());
         let n = Vec2::new(t.y, -t.x);
         let dist = a.dot(n);
-        if !same_length(dist, s.h) {
-            return Err(InputError::new(
-                format!("contacts[{i}].h"),
-                show(s.h),
-                format!(
-                    "its face (outward normal at {} deg) lies {} mm from the COM",
-                    show_deg(n.angle()),
-                    show(dist)
-                ),
-            ));
+        match typed_h[i] {
+            None => s.h = dist,
+            Some(h) if same_length(dist, h) => {}
+            Some(h) if printed_length(dist, h) => s.h = dist,
+            Some(h) => {
+                return Err(InputError::new(
+                    format!("contacts[{i}].h"),
+                    show(h),
+                    format!(
+                        "its face (outward normal at {} deg) lies {} mm from the COM",
+                        show_deg(n.angle()),
+                        show_exact(dist)
+                    ),
+                ));
+            }
         }
         let (s_a, s_b) = (a.dot(t), b.dot(t));
         if !(s.l > s_a && s.l < s_b) {
@@ -639,8 +840,8 @@ fn finish_contacts(
                 show(s.l),
                 format!(
                     "must lie inside its face, which spans ({}, {}) mm along the face",
-                    show(s_a),
-                    show(s_b)
+                    show_exact(s_a),
+                    show_exact(s_b)
                 ),
             ));
         }
@@ -652,9 +853,10 @@ fn finish_contacts(
 fn polygon(
     obj: &ObjectSpec,
     raw: &[[f64; 2]],
-    typed_deg: &[f64],
+    typed: &Typed,
     setups: &mut [ContactSetup],
 ) -> Result<(Vec<Vec2>, Vec<usize>), InputError> {
+    let typed_deg = &typed.deg;
     let n = raw.len();
     if n < 3 {
         return Err(InputError::new(
@@ -731,7 +933,10 @@ fn polygon(
             return Err(InputError::new(
                 "object.height",
                 show(h),
-                format!("must match the polygon's height, {} mm", show(ymax - ymin)),
+                format!(
+                    "must match the polygon's height, {} mm",
+                    show_exact(ymax - ymin)
+                ),
             ));
         }
     }
@@ -741,7 +946,10 @@ fn polygon(
             return Err(InputError::new(
                 "object.width",
                 show(w),
-                format!("must match the polygon's width, {} mm", show(xmax - xmin)),
+                format!(
+                    "must match the polygon's width, {} mm",
+                    show_exact(xmax - xmin)
+                ),
             ));
         }
     }
@@ -752,13 +960,40 @@ fn polygon(
         })
         .collect();
     let mut edges = Vec::with_capacity(setups.len());
-    for (i, s) in setups.iter().enumerate() {
-        let found = normals
-            .iter()
-            .position(|&a| crate::world::wrap_pi(a - s.face_angle).abs() <= ANGLE_TOL);
-        match found {
-            Some(e) => edges.push(e),
-            None => {
+    for (i, s) in setups.iter_mut().enumerate() {
+        // The nearest edge normal to the typed direction, and how far it is.
+        let nearest = (!s.face_angle.is_nan()).then(|| {
+            (0..n)
+                .map(|e| (e, crate::world::wrap_pi(normals[e] - s.face_angle).abs()))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .expect("at least 3 edges")
+        });
+        let edge = match (typed.face[i], nearest) {
+            (Some(k), _) if k >= n => {
+                return Err(no_such_face(i, k, n, "of object.polygon"));
+            }
+            (Some(k), Some(_))
+                if crate::world::wrap_pi(normals[k] - s.face_angle).abs()
+                    > PRINTED_ANGLE_TOL_DEG.to_radians() =>
+            {
+                return Err(faces_disagree(i, k, typed_deg[i], normals[k]));
+            }
+            (Some(k), Some((_, off))) => {
+                if off > ANGLE_TOL {
+                    s.face_angle = normals[k];
+                }
+                k
+            }
+            (Some(k), None) => {
+                s.face_angle = normals[k];
+                k
+            }
+            (None, Some((e, off))) if off <= ANGLE_TOL => e,
+            (None, Some((e, off))) if off <= PRINTED_ANGLE_TOL_DEG.to_radians() => {
+                s.face_angle = normals[e];
+                e
+            }
+            (None, _) => {
                 let list: Vec<String> = normals.iter().map(|&a| show_deg(a)).collect();
                 return Err(InputError::new(
                     format!("contacts[{i}].face_deg"),
@@ -769,9 +1004,10 @@ fn polygon(
                     ),
                 ));
             }
-        }
+        };
+        edges.push(edge);
     }
-    finish_contacts(&v, &edges, setups)?;
+    finish_contacts(&v, &edges, &typed.h, setups)?;
     Ok((v, edges))
 }
 

@@ -12,7 +12,7 @@ use crate::hard::{
     self, Condition10Evidence, Condition12Evidence, EquilibriumResidual, FrictionConeEvidence,
     Theorem1Evidence,
 };
-use crate::verdict::Verdict;
+use crate::verdict::{Margin, UNIT_ROUNDOFF, Verdict};
 use serde::{Deserialize, Serialize};
 
 /// Number of interior points on which range-wide conditions are evaluated.
@@ -43,7 +43,10 @@ pub struct Lemma1Evidence {
 }
 
 /// Lemma 1 at one contact: dM_r,i/dθ ≤ 0 on the range, and the boundary
-/// values (44)–(46) of g.
+/// values (44)–(46) of g. A number within its rounding bound of 0
+/// ([`g_rounding_bound`]) gives [`Verdict::AtBoundary`] instead of a verdict
+/// decided by rounding; its bound is that of g when g decides, else that of
+/// the largest dM_r/dθ \[N·mm/rad\].
 #[must_use]
 pub fn lemma1(contact: &SoftContact, range: &ValidRange) -> Verdict<Lemma1Evidence> {
     let st = contact.setup();
@@ -63,8 +66,28 @@ pub fn lemma1(contact: &SoftContact, range: &ValidRange) -> Verdict<Lemma1Eviden
             at = t;
         }
     }
-    Verdict::from_bool(
-        worst <= 0.0 && g_upper <= 0.0 && g_lower < 0.0,
+    // The sampled dM_r/dθ = 3 k_r π L² δ_r g(θ) carries g's rounding times
+    // its prefactor (δ_r ≤ r), plus a few roundings of the product; the
+    // bound of g is largest at one end of c ∈ [0, 1].
+    let prefactor = 3.0 * st.fingertip.k_r * std::f64::consts::PI * l * l * r;
+    let worst_bound = prefactor * g_rounding_bound(0.0, q).max(g_rounding_bound(1.0, q))
+        + 8.0 * UNIT_ROUNDOFF * worst.abs();
+    Verdict::from_margins(
+        // g first: at the boundary, the bound reported is g's.
+        &[
+            Margin {
+                margin: -g_upper,
+                bound: g_rounding_bound(q.min(1.0), q),
+            },
+            Margin {
+                margin: -g_lower,
+                bound: g_rounding_bound(h / l, q),
+            },
+            Margin {
+                margin: -worst,
+                bound: worst_bound,
+            },
+        ],
         Lemma1Evidence {
             max_dmoment_r: worst,
             at_theta: at,
@@ -73,6 +96,26 @@ pub fn lemma1(contact: &SoftContact, range: &ValidRange) -> Verdict<Lemma1Eviden
             q,
         },
     )
+}
+
+/// A bound on the rounding error of g = (c − q/6)² − (q/6)² − 2/3 of (43)
+/// as [`lemma1`] evaluates it, for computed c = cos(β − θ) ∈ [0, 1] and
+/// q = (r + h)/L.
+///
+/// Why this bound: q comes from r + h, L = hypot(…) and a division, so it
+/// carries |δq| ≤ 3u q (u = [`UNIT_ROUNDOFF`]); c = h/L or min(q, 1) carries
+/// ≤ 3u c. Following each operation (q/6, c − q/6, the two squares, their
+/// difference, the rounded 2/3 and the last subtraction) and adding the
+/// propagated input errors, with d = c − q/6 and p = q/6, gives to first
+/// order |fl(g) − g| ≤ u (4|d| c + 8|d| p + 5d² + 11p² + 4/3). The factor
+/// 2 covers the second-order terms and one more ulp in L. For an exact
+/// 16-63-65 triangle (q = 1, c = 1, g = 0 exactly) it is 2.1e-15, where
+/// the computed g is 1.1e-16.
+#[must_use]
+pub fn g_rounding_bound(c: f64, q: f64) -> f64 {
+    let p = q / 6.0;
+    let d = (c - p).abs();
+    2.0 * UNIT_ROUNDOFF * (4.0 * d * c.abs() + 8.0 * d * p + 5.0 * d * d + 11.0 * p * p + 4.0 / 3.0)
 }
 
 /// Evidence for Lemma 2 at one contact.
@@ -213,15 +256,94 @@ pub struct StabilityReport {
     pub equilibrium: EquilibriumResidual,
     /// (15)–(16): the same balance without the weight, as the paper writes it.
     pub equilibrium_without_weight: EquilibriumResidual,
+    /// θ* \[deg\], where M(θ*) = 0 (the moment part of (3)/(16)): 0 when
+    /// M(0) = 0 within [`BALANCE_TOLERANCE`], the root in the valid range
+    /// nearest 0 otherwise, `None` when M keeps one sign over the range.
+    pub equilibrium_theta_deg: Option<f64>,
+    /// How θ* was found, with every verdict about it when θ* ≠ 0.
+    pub moment_equilibrium: MomentEquilibrium,
+}
+
+/// Where the grasp is in moment equilibrium, M(θ*) = 0.
+///
+/// K, the period and the verdicts of a [`StabilityReport`] are about θ = 0.
+/// When M(0) ≠ 0 the grasp is not at rest there: these are the numbers
+/// about θ* instead.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum MomentEquilibrium {
+    /// M(0) = 0 within [`BALANCE_TOLERANCE`]: θ* = 0 and the report is
+    /// about it already.
+    AtZero,
+    /// M(0) ≠ 0 and M(θ*) = 0 at θ* ≠ 0 in the valid range.
+    Found {
+        /// θ* \[deg\].
+        theta_deg: f64,
+        /// K = −dM/dθ at θ* \[N·mm/rad\].
+        stiffness: Option<f64>,
+        /// Every verdict with θ* as the reference: the report of the grasp
+        /// rebased at θ* ([`Grasp::rebased`]). Its range, angles and
+        /// evidence are measured from θ*.
+        about: Box<StabilityReport>,
+    },
+    /// M(0) ≠ 0 and M keeps one sign over the sampled valid range: the grasp
+    /// has no equilibrium where the model holds.
+    NoRootInRange {
+        /// The smallest M sampled over the range \[N·mm\].
+        m_min_nmm: f64,
+        /// The largest M sampled over the range \[N·mm\].
+        m_max_nmm: f64,
+    },
+    /// Not looked for: this report is itself the one about a θ* found by
+    /// the caller.
+    NotSought,
 }
 
 /// Tolerance on |M(0)| \[N·mm\], relative to Σ|terms|, for calling a grasp
 /// balanced in Theorem 2: rounding of a few operations per contact.
 pub const BALANCE_TOLERANCE: f64 = 1e-9;
 
-/// Every verdict for `grasp`, with the weight of `mass` \[kg\] in (2).
+/// Every verdict for `grasp`, with the weight of `mass` \[kg\] in (2),
+/// and where M = 0 ([`MomentEquilibrium`]).
 #[must_use]
 pub fn report(grasp: &Grasp, mass: f64) -> StabilityReport {
+    report_with(grasp, mass, true)
+}
+
+/// θ* and the report about it, for a grasp that is not balanced at 0.
+fn search_equilibrium(grasp: &Grasp, mass: f64) -> (Option<f64>, MomentEquilibrium) {
+    let found = grasp
+        .equilibrium_angle()
+        .and_then(|t| grasp.rebased(t).ok().map(|g| (t, g)));
+    match found {
+        Some((t, g)) => (
+            Some(t.to_degrees()),
+            MomentEquilibrium::Found {
+                theta_deg: t.to_degrees(),
+                stiffness: grasp.stiffness_at(t),
+                about: Box::new(report_with(&g, mass, false)),
+            },
+        ),
+        None => {
+            let range = grasp.valid_range();
+            let (lo, hi) = interior_samples(&range, SAMPLES)
+                .into_iter()
+                .filter_map(|t| grasp.moment(t))
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), m| {
+                    (a.min(m), b.max(m))
+                });
+            (
+                None,
+                MomentEquilibrium::NoRootInRange {
+                    m_min_nmm: lo,
+                    m_max_nmm: hi,
+                },
+            )
+        }
+    }
+}
+
+fn report_with(grasp: &Grasp, mass: f64, search: bool) -> StabilityReport {
     let range = grasp.valid_range();
     let lemma1: Vec<_> = grasp.contacts().iter().map(|c| lemma1(c, &range)).collect();
     let lemma2: Vec<_> = grasp.contacts().iter().map(|c| lemma2(c, &range)).collect();
@@ -240,6 +362,13 @@ pub fn report(grasp: &Grasp, mass: f64) -> StabilityReport {
         })
         .sum();
     let balanced = m0.abs() <= BALANCE_TOLERANCE * scale.max(1.0);
+    let (equilibrium_theta_deg, moment_equilibrium) = if balanced {
+        (Some(0.0), MomentEquilibrium::AtZero)
+    } else if search {
+        search_equilibrium(grasp, mass)
+    } else {
+        (None, MomentEquilibrium::NotSought)
+    };
     let hard_contacts = grasp.hard_contacts();
     let condition12 = grasp
         .contacts()
@@ -277,5 +406,7 @@ pub fn report(grasp: &Grasp, mass: f64) -> StabilityReport {
         friction_cone,
         equilibrium: hard::equilibrium_residual(&hard_contacts, mass),
         equilibrium_without_weight: hard::equilibrium_residual(&hard_contacts, 0.0),
+        equilibrium_theta_deg,
+        moment_equilibrium,
     }
 }

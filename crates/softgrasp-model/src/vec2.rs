@@ -56,9 +56,16 @@ impl Vec2 {
     #[must_use]
     pub fn rotated(self, angle: f64) -> Self {
         let (s, c) = angle.sin_cos();
+        self.rotated_sc(s, c)
+    }
+
+    /// This vector turned counter-clockwise by the angle whose sine and
+    /// cosine are `sin` and `cos`.
+    #[must_use]
+    pub fn rotated_sc(self, sin: f64, cos: f64) -> Self {
         Self {
-            x: c * self.x - s * self.y,
-            y: s * self.x + c * self.y,
+            x: cos * self.x - sin * self.y,
+            y: sin * self.x + cos * self.y,
         }
     }
 

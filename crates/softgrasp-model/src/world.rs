@@ -10,6 +10,7 @@
 
 use crate::contact::ContactSetup;
 use crate::fingertip::{Fingertip, ForceDomain};
+use crate::rolling::rolling_step;
 use crate::vec2::Vec2;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -62,7 +63,8 @@ impl WorldContact {
     }
 
     /// φ after turning from 0 to θ in `steps` equal steps, each advancing the
-    /// material angle by −Δs / (r − δ_r) with δ_r at the step's midpoint.
+    /// material angle by −Δs / (r − δ_r) ([`rolling_step`]) with δ_r at the
+    /// step's midpoint.
     fn rolled_phi(&self, theta: f64, steps: usize) -> Result<f64, WorldError> {
         let mut phi = self.phi0;
         let (_, _, mut s_prev, _) = self.geometry(0.0);
@@ -75,7 +77,7 @@ impl WorldContact {
                     theta: dt * (k as f64 + 0.5),
                 });
             }
-            phi -= (s_next - s_prev) / r_a_mid;
+            phi += rolling_step(s_next - s_prev, 1.0 / r_a_mid);
             s_prev = s_next;
         }
         Ok(phi)

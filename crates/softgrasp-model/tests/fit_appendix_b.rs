@@ -230,3 +230,63 @@ fn samples_without_shear_carry_no_information_on_k_phi() {
     let e = fit_stiffness(&data, RADIUS).unwrap_err();
     assert_eq!(e.field, "k_phi");
 }
+
+#[test]
+fn one_sample_is_fewer_than_the_two_coefficients_and_an_error() {
+    let data = samples(0.01, 0.01, 5);
+    let e = fit_stiffness(&data[..1], RADIUS).unwrap_err();
+    assert_eq!(e.field, "data");
+    assert!(e.to_string().contains("at least 2 samples"), "{e}");
+    assert!(fit_stiffness(&data[..2], RADIUS).is_ok());
+}
+
+#[test]
+fn standard_errors_are_those_of_the_residual_variance_and_sum_of_squares() {
+    let (sigma_r, sigma_phi) = (0.05, 0.02);
+    let data = samples(sigma_r, sigma_phi, 9);
+    let fit = fit_stiffness(&data, RADIUS).unwrap();
+    // Recomputed here: s² = Σ (F − k x)² / (n − 1), se = √(s² / Σ x²).
+    let n = data.len() as f64;
+    let (sxx_r, sxx_phi) = sum_sq_regressors();
+    let (mut ss_r, mut ss_phi) = (0.0, 0.0);
+    for s in &data {
+        let (x_r, x_phi) = regressors(s.delta_r, s.phi, s.delta_phi);
+        ss_r += (s.f_r - fit.radial.k * x_r).powi(2);
+        ss_phi += (s.f_phi - fit.shear.k * x_phi).powi(2);
+    }
+    let se_r = (ss_r / (n - 1.0) / sxx_r).sqrt();
+    let se_phi = (ss_phi / (n - 1.0) / sxx_phi).sqrt();
+    // Two evaluations of the same sums, in other orders: rounding only.
+    assert!((fit.radial.std_error - se_r).abs() <= 1e-9 * se_r);
+    assert!((fit.shear.std_error - se_phi).abs() <= 1e-9 * se_phi);
+    // And they describe the error: the true coefficients lie within four
+    // standard errors (a fixed seed, so this is not a flaky statistic: the
+    // chance of a 4-sigma miss for a fresh seed is 6e-5).
+    assert!((fit.radial.k - K_R).abs() <= 4.0 * se_r, "{fit:?}");
+    assert!((fit.shear.k - K_PHI).abs() <= 4.0 * se_phi, "{fit:?}");
+    // Expected size: sigma / √(Σ x²), within a factor 1.5 for 192 samples.
+    let ratio = se_r / (sigma_r / sxx_r.sqrt());
+    assert!((1.0 / 1.5..1.5).contains(&ratio), "{ratio}");
+    assert!(fit.warnings().is_empty(), "{:?}", fit.warnings());
+}
+
+#[test]
+fn data_in_metres_gives_an_implausible_stiffness_warning() {
+    // The same forces with deformations in m: x_r is 1e6 times smaller.
+    let data: Vec<Sample> = samples(0.0, 0.0, 1)
+        .into_iter()
+        .map(|s| Sample {
+            delta_r: s.delta_r * 1e-3,
+            ..s
+        })
+        .collect();
+    let fit = fit_stiffness(&data, RADIUS * 1e-3).unwrap();
+    assert!(fit.radial.k > 1e5, "{}", fit.radial.k);
+    let w = fit.warnings();
+    assert!(
+        w.iter()
+            .any(|w| w.field == "k_r" && w.value == fit.radial.k),
+        "{w:?}"
+    );
+    assert!(w[0].line().contains("mm"), "{}", w[0]);
+}

@@ -206,7 +206,7 @@ fn radial_force_and_hard_moment_follow_from_13_29_and_8_by_hand() {
 
 #[test]
 fn hard_finger_sum_p_dot_f_is_negative_in_example_1_and_2() {
-    // NOTES §3: Σ pᵀf = −781 N·mm (ex1) and −166 N·mm (ex2): (9) fails in both,
+    // Crate docs, departures from the paper: Σ pᵀf = −781 N·mm (ex1) and −166 N·mm (ex2): (9) fails in both,
     // so M_h(θ) θ > 0 — destabilising, whatever the text says of example 1.
     for (preset, printed) in [("ex1", -781.0), ("ex2", -166.0)] {
         let grasp = Scene::preset(preset).unwrap().grasp().clone();
@@ -336,9 +336,9 @@ fn example_1_oscillates_with_a_period_of_about_26_9_ms() {
     let period = 2.0 * PI / (k_si / i_si).sqrt();
     let model = scene.grasp().small_oscillation_period(inertia).unwrap();
     assert!((model - period).abs() <= 1e-12 * period);
-    // NOTES print 26.9 ms: to the printed 0.1 ms.
+    // The crate docs' reference values give 26.9 ms: to that 0.1 ms.
     assert!((period - 26.9e-3).abs() < 0.05e-3, "period {period} s");
-    // The model's K is 33.32 N·m/rad; NOTES print "M'(0) = −33.8", which
-    // would give 26.7 ms, not their 26.9 — the period is the consistent one.
+    // The model's K is 33.32 N·m/rad; a quoted "M'(0) = −33.8" would give
+    // 26.7 ms, not 26.9 (crate docs, reference values): the period is the consistent one.
     assert!((k_si - 33.324).abs() < 1e-3, "K = {k_si} N·m/rad");
 }
