@@ -16,18 +16,6 @@ pub enum SoftFingerError {
     /// An object must be a cuboid or a convex polygon.
     #[error("object collider {0:?} must be a cuboid or a convex polygon")]
     ObjectNotConvexPolygon(ColliderHandle),
-    /// The ball's radius and the fingertip's radius disagree.
-    #[error(
-        "finger collider {collider:?}: the ball's radius is {ball_mm} mm in world units, the fingertip's radius is {fingertip_mm} mm"
-    )]
-    RadiusMismatch {
-        /// The collider.
-        collider: ColliderHandle,
-        /// Ball radius converted to mm.
-        ball_mm: f64,
-        /// Fingertip radius \[mm\].
-        fingertip_mm: f64,
-    },
     /// The collider is already registered in the other role.
     #[error("collider {0:?} is already registered as a finger or an object")]
     AlreadyRegistered(ColliderHandle),

@@ -4,19 +4,28 @@ use crate::error::SoftFingerError;
 use softgrasp_model::error::show;
 use softgrasp_model::{Fingertip, InputError};
 
-/// A soft semicircular fingertip: the model's [`Fingertip`] plus how it sits
-/// on its body and the optional extensions (slip, damping).
+/// A soft semicircular fingertip: the stiffness of the model's
+/// [`Fingertip`], how it sits on its body and the optional extensions (slip,
+/// damping).
+///
+/// Its radius is the ball collider's, given once: the pipeline reads it at
+/// registration (in mm, through the world's unit) and makes the model's
+/// fingertip of it ([`SoftFingerPipeline::fingertip`]).
 ///
 /// The finger frame Σ_F is the finger body's frame turned by
 /// `local_rotation`; its half disc spans the polar angles (0, π) in Σ_F.
+///
+/// [`SoftFingerPipeline::fingertip`]: crate::SoftFingerPipeline::fingertip
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(
     feature = "serde-serialize",
     derive(serde::Serialize, serde::Deserialize)
 )]
 pub struct SoftFinger {
-    /// Radius \[mm\] and stiffness k_r, k_φ \[N/mm²\] of (13)–(14).
-    pub fingertip: Fingertip,
+    /// Radial stiffness coefficient k_r \[N/mm²\] of (13).
+    pub k_r: f64,
+    /// Shear stiffness coefficient k_φ \[N/mm²\] of (14).
+    pub k_phi: f64,
     /// Rotation of Σ_F relative to the body's frame \[rad\].
     pub local_rotation: f64,
     /// Coulomb limit |F_φ| ≤ μ F_r, with slip beyond it. `None` (default):
@@ -37,17 +46,24 @@ pub struct SoftFingerBuilder {
 }
 
 impl SoftFingerBuilder {
-    /// A finger with this fingertip, sticking, undamped, frame = body frame.
-    pub fn new(fingertip: Fingertip) -> Self {
+    /// A finger of stiffness k_r, k_φ \[N/mm²\], sticking, undamped, frame =
+    /// body frame.
+    pub fn new(k_r: f64, k_phi: f64) -> Self {
         Self {
             finger: SoftFinger {
-                fingertip,
+                k_r,
+                k_phi,
                 local_rotation: 0.0,
                 friction: None,
                 radial_damping: 0.0,
                 initial_shear: 0.0,
             },
         }
+    }
+
+    /// A finger of the stiffness of `fingertip` (its radius is the ball's).
+    pub fn stiffness_of(fingertip: Fingertip) -> Self {
+        Self::new(fingertip.k_r, fingertip.k_phi)
     }
 
     /// Turns the finger frame by `angle` \[rad\] relative to the body's frame.
@@ -92,9 +108,11 @@ impl SoftFingerBuilder {
 impl SoftFinger {
     /// Checks every parameter; the error names it.
     pub fn validate(&self) -> Result<(), SoftFingerError> {
-        self.fingertip
-            .validate()
-            .map_err(|e| e.within("fingertip"))?;
+        for (field, x) in [("k_r", self.k_r), ("k_phi", self.k_phi)] {
+            if !(x.is_finite() && x > 0.0) {
+                return Err(InputError::new(field, show(x), "must be a finite number > 0").into());
+            }
+        }
         if !self.local_rotation.is_finite() {
             return Err(InputError::new(
                 "local_rotation",

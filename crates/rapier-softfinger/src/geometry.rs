@@ -12,6 +12,37 @@ use softgrasp_model::Vec2;
     derive(serde::Serialize, serde::Deserialize)
 )]
 pub struct Outline {
+    shape: Shape,
+    /// Total perimeter \[mm\].
+    perimeter: f64,
+    /// Largest distance of a vertex from the origin \[mm\].
+    bound: f64,
+}
+
+/// The two kinds of outline: a cuboid's needs its half extents alone (an
+/// exact contact query without a memory access per contact), any other
+/// convex polygon its edge arrays.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde-serialize",
+    derive(serde::Serialize, serde::Deserialize)
+)]
+enum Shape {
+    /// Half extents (hx, hy) \[mm\]; vertices in the order of
+    /// [`cuboid_corners`].
+    Cuboid {
+        hx: f64,
+        hy: f64,
+    },
+    Polygon(Polygon),
+}
+
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde-serialize",
+    derive(serde::Serialize, serde::Deserialize)
+)]
+struct Polygon {
     vertices: Vec<Vec2>,
     /// Unit tangent of edge k (from vertex k to vertex k + 1).
     tangents: Vec<Vec2>,
@@ -19,14 +50,6 @@ pub struct Outline {
     lengths: Vec<f64>,
     /// s at vertex k \[mm\].
     starts: Vec<f64>,
-    perimeter: f64,
-    /// Half extents when the outline is a cuboid's (vertices (hx, −hy),
-    /// (hx, hy), (−hx, hy), (−hx, −hy)): a faster exact contact query.
-    #[cfg_attr(feature = "serde-serialize", serde(default))]
-    cuboid: Option<(f64, f64)>,
-    /// Largest distance of a vertex from the origin \[mm\].
-    #[cfg_attr(feature = "serde-serialize", serde(default))]
-    bound: f64,
 }
 
 /// Where a finger centre meets the outline.
@@ -47,68 +70,84 @@ pub struct Touch {
 
 impl Outline {
     /// An outline from CCW vertices \[mm\]. `None` unless it has at least three
-    /// vertices with non-zero edges.
+    /// vertices with non-zero edges. Four vertices in the order of a cuboid's
+    /// ([`Self::cuboid`]) make a cuboid outline: the same numbers, bit for
+    /// bit, from a faster query.
     #[must_use]
     pub fn new(vertices: Vec<Vec2>) -> Option<Self> {
-        let n = vertices.len();
-        if n < 3 {
+        let polygon = Polygon::new(vertices)?;
+        let v = &polygon.vertices;
+        if v.len() == 4 && v[0].x > 0.0 && v[0].y < 0.0 {
+            let (hx, hy) = (v[0].x, -v[0].y);
+            if v[..] == cuboid_corners(hx, hy).0 {
+                return Self::cuboid(hx, hy);
+            }
+        }
+        let bound = polygon
+            .vertices
+            .iter()
+            .map(|p| p.dot(*p).sqrt())
+            .fold(0.0, f64::max);
+        let perimeter = polygon.lengths.iter().fold(0.0, |s, &l| s + l);
+        Some(Self {
+            shape: Shape::Polygon(polygon),
+            perimeter,
+            bound,
+        })
+    }
+
+    /// The outline of a cuboid of half extents `hx`, `hy` \[mm\], centred on
+    /// the origin. `None` unless both are finite and > 0.
+    #[must_use]
+    pub fn cuboid(hx: f64, hy: f64) -> Option<Self> {
+        let ok = |h: f64| h > 0.0 && h.is_finite();
+        if !(ok(hx) && ok(hy)) {
             return None;
         }
-        let mut tangents = Vec::with_capacity(n);
-        let mut lengths = Vec::with_capacity(n);
-        let mut starts = Vec::with_capacity(n);
-        let mut s = 0.0;
-        for k in 0..n {
-            let d = vertices[(k + 1) % n] - vertices[k];
-            let len = d.norm();
-            if !(len > 0.0 && len.is_finite()) {
-                return None;
-            }
-            tangents.push(d * (1.0 / len));
-            lengths.push(len);
-            starts.push(s);
-            s += len;
+        let (lx, ly) = (hx + hx, hy + hy);
+        if !(lx.is_finite() && ly.is_finite()) {
+            return None;
         }
-        let v = &vertices;
-        let cuboid = (n == 4
-            && v[0].x > 0.0
-            && v[0].y < 0.0
-            && v[1] == Vec2::new(v[0].x, -v[0].y)
-            && v[2] == Vec2::new(-v[0].x, -v[0].y)
-            && v[3] == Vec2::new(-v[0].x, v[0].y))
-        .then(|| (v[0].x, -v[0].y));
+        let (vertices, starts) = cuboid_corners(hx, hy);
+        // What a polygon of these vertices gives, in the same order.
+        let perimeter = starts[3] + lx;
         let bound = vertices
             .iter()
             .map(|p| p.dot(*p).sqrt())
             .fold(0.0, f64::max);
         Some(Self {
-            vertices,
-            tangents,
-            lengths,
-            starts,
-            perimeter: s,
-            cuboid,
+            shape: Shape::Cuboid { hx, hy },
+            perimeter,
             bound,
         })
     }
 
-    /// The vertices \[mm\].
+    /// The outline of a Rapier cuboid or convex polygon, in mm (`mm` per
+    /// world unit); `None` for any other shape.
+    pub(crate) fn from_shape(shape: &dyn crate::rapier::geometry::Shape, mm: f64) -> Option<Self> {
+        use crate::convert::{f, v64};
+        if let Some(c) = shape.as_cuboid() {
+            Self::cuboid(f(c.half_extents.x) * mm, f(c.half_extents.y) * mm)
+        } else if let Some(p) = shape.as_convex_polygon() {
+            Self::new(p.points().iter().map(|&q| v64(q) * mm).collect())
+        } else {
+            None
+        }
+    }
+
+    /// The vertices \[mm\], counter-clockwise.
     #[must_use]
-    pub fn vertices(&self) -> &[Vec2] {
-        &self.vertices
+    pub fn vertices(&self) -> Vec<Vec2> {
+        match &self.shape {
+            Shape::Cuboid { hx, hy } => cuboid_corners(*hx, *hy).0.to_vec(),
+            Shape::Polygon(p) => p.vertices.clone(),
+        }
     }
 
     /// Largest distance of a vertex from the origin \[mm\].
     #[must_use]
     pub fn bounding_radius(&self) -> f64 {
-        if self.bound > 0.0 {
-            self.bound
-        } else {
-            self.vertices
-                .iter()
-                .map(|p| p.dot(*p).sqrt())
-                .fold(0.0, f64::max)
-        }
+        self.bound
     }
 
     /// Total perimeter \[mm\].
@@ -136,14 +175,44 @@ impl Outline {
     #[must_use]
     #[inline(always)]
     pub fn touch(&self, c: Vec2) -> Touch {
-        match self.cuboid {
-            Some((hx, hy)) => self.touch_cuboid(c, hx, hy),
-            None => self.touch_polygon(c),
+        match &self.shape {
+            Shape::Cuboid { hx, hy } => touch_cuboid(c, *hx, *hy),
+            Shape::Polygon(p) => p.touch(c),
         }
     }
+}
 
-    /// [`Self::touch`] for any convex outline.
-    fn touch_polygon(&self, c: Vec2) -> Touch {
+impl Polygon {
+    fn new(vertices: Vec<Vec2>) -> Option<Self> {
+        let n = vertices.len();
+        if n < 3 {
+            return None;
+        }
+        let mut tangents = Vec::with_capacity(n);
+        let mut lengths = Vec::with_capacity(n);
+        let mut starts = Vec::with_capacity(n);
+        let mut s = 0.0;
+        for k in 0..n {
+            let d = vertices[(k + 1) % n] - vertices[k];
+            let len = d.norm();
+            if !(len > 0.0 && len.is_finite()) {
+                return None;
+            }
+            tangents.push(d * (1.0 / len));
+            lengths.push(len);
+            starts.push(s);
+            s += len;
+        }
+        Some(Self {
+            vertices,
+            tangents,
+            lengths,
+            starts,
+        })
+    }
+
+    /// [`Outline::touch`] for any convex outline.
+    fn touch(&self, c: Vec2) -> Touch {
         let n = self.vertices.len();
         // Largest signed edge distance: > 0 outside; the nearest edge when inside.
         let mut best_edge = 0;
@@ -215,74 +284,72 @@ impl Outline {
             s,
         }
     }
+}
 
-    /// [`Self::touch`] for a cuboid of half extents (hx, hy) \[mm\]. Its
-    /// vertices and perimeter coordinates come from (hx, hy), not from the
-    /// heap arrays: bit for bit the same numbers (see [`cuboid_corners`]),
-    /// without a memory access per contact.
-    fn touch_cuboid(&self, c: Vec2, hx: f64, hy: f64) -> Touch {
-        let (vertices, starts) = cuboid_corners(hx, hy);
-        let (dx, dy) = (c.x.abs() - hx, c.y.abs() - hy);
-        // Edge k and the foot of c on it; s grows along t = k × n.
-        let edge = |k: usize| -> (Feature, Vec2, Vec2, f64) {
-            match k {
-                0 => (
-                    Feature::Edge(0),
-                    Vec2::new(hx, c.y.clamp(-hy, hy)),
-                    Vec2::new(-1.0, 0.0),
-                    starts[0] + c.y.clamp(-hy, hy) + hy,
-                ),
-                1 => (
-                    Feature::Edge(1),
-                    Vec2::new(c.x.clamp(-hx, hx), hy),
-                    Vec2::new(0.0, -1.0),
-                    starts[1] + hx - c.x.clamp(-hx, hx),
-                ),
-                2 => (
-                    Feature::Edge(2),
-                    Vec2::new(-hx, c.y.clamp(-hy, hy)),
-                    Vec2::new(1.0, 0.0),
-                    starts[2] + hy - c.y.clamp(-hy, hy),
-                ),
-                _ => (
-                    Feature::Edge(3),
-                    Vec2::new(c.x.clamp(-hx, hx), -hy),
-                    Vec2::new(0.0, 1.0),
-                    starts[3] + c.x.clamp(-hx, hx) + hx,
-                ),
-            }
-        };
-        let x_face = if c.x >= 0.0 { 0 } else { 2 };
-        let y_face = if c.y >= 0.0 { 1 } else { 3 };
-        let (k, r_a) = if dx > 0.0 && dy > 0.0 {
-            let k = match (c.x >= 0.0, c.y >= 0.0) {
-                (true, false) => 0,
-                (true, true) => 1,
-                (false, true) => 2,
-                (false, false) => 3,
-            };
-            let point = vertices[k];
-            let dist = (dx * dx + dy * dy).sqrt();
-            return Touch {
-                feature: Feature::Vertex(k),
-                point,
-                direction: (point - c) * (1.0 / dist),
-                r_a: dist,
-                s: starts[k],
-            };
-        } else if dx > 0.0 || (dy <= 0.0 && dx >= dy) {
-            (x_face, dx)
-        } else {
-            (y_face, dy)
-        };
-        let (feature, point, direction, s) = edge(k);
-        Touch {
-            feature,
-            point,
-            direction,
-            r_a,
-            s,
+/// [`Outline::touch`] for a cuboid of half extents (hx, hy) \[mm\]: bit for
+/// bit what the polygon of its vertices gives (see [`cuboid_corners`]).
+fn touch_cuboid(c: Vec2, hx: f64, hy: f64) -> Touch {
+    let (vertices, starts) = cuboid_corners(hx, hy);
+    let (dx, dy) = (c.x.abs() - hx, c.y.abs() - hy);
+    // Edge k and the foot of c on it; s grows along t = k × n.
+    let edge = |k: usize| -> (Feature, Vec2, Vec2, f64) {
+        match k {
+            0 => (
+                Feature::Edge(0),
+                Vec2::new(hx, c.y.clamp(-hy, hy)),
+                Vec2::new(-1.0, 0.0),
+                starts[0] + c.y.clamp(-hy, hy) + hy,
+            ),
+            1 => (
+                Feature::Edge(1),
+                Vec2::new(c.x.clamp(-hx, hx), hy),
+                Vec2::new(0.0, -1.0),
+                starts[1] + hx - c.x.clamp(-hx, hx),
+            ),
+            2 => (
+                Feature::Edge(2),
+                Vec2::new(-hx, c.y.clamp(-hy, hy)),
+                Vec2::new(1.0, 0.0),
+                starts[2] + hy - c.y.clamp(-hy, hy),
+            ),
+            _ => (
+                Feature::Edge(3),
+                Vec2::new(c.x.clamp(-hx, hx), -hy),
+                Vec2::new(0.0, 1.0),
+                starts[3] + c.x.clamp(-hx, hx) + hx,
+            ),
         }
+    };
+    let x_face = if c.x >= 0.0 { 0 } else { 2 };
+    let y_face = if c.y >= 0.0 { 1 } else { 3 };
+    let (k, r_a) = if dx > 0.0 && dy > 0.0 {
+        let k = match (c.x >= 0.0, c.y >= 0.0) {
+            (true, false) => 0,
+            (true, true) => 1,
+            (false, true) => 2,
+            (false, false) => 3,
+        };
+        let point = vertices[k];
+        let dist = (dx * dx + dy * dy).sqrt();
+        return Touch {
+            feature: Feature::Vertex(k),
+            point,
+            direction: (point - c) * (1.0 / dist),
+            r_a: dist,
+            s: starts[k],
+        };
+    } else if dx > 0.0 || (dy <= 0.0 && dx >= dy) {
+        (x_face, dx)
+    } else {
+        (y_face, dy)
+    };
+    let (feature, point, direction, s) = edge(k);
+    Touch {
+        feature,
+        point,
+        direction,
+        r_a,
+        s,
     }
 }
 
@@ -330,13 +397,17 @@ mod tests {
         for _ in 0..10_000 {
             let (hx, hy) = (next(), next());
             let v = |x, y| Vec2::new(x, y);
-            let o = Outline::new(vec![v(hx, -hy), v(hx, hy), v(-hx, hy), v(-hx, -hy)]).unwrap();
-            assert_eq!(o.cuboid, Some((hx, hy)));
+            let o = Polygon::new(vec![v(hx, -hy), v(hx, hy), v(-hx, hy), v(-hx, -hy)]).unwrap();
             let (vertices, starts) = cuboid_corners(hx, hy);
-            assert_eq!(&vertices[..], o.vertices());
+            assert_eq!(&vertices[..], &o.vertices[..]);
             for (k, (a, b)) in starts.iter().zip(&o.starts).enumerate() {
                 assert_eq!(a.to_bits(), b.to_bits(), "hx {hx} hy {hy} k {k}");
             }
+            // The perimeter and the bound too.
+            let cuboid = Outline::cuboid(hx, hy).unwrap();
+            let polygon_perimeter = o.lengths.iter().fold(0.0, |s, &l| s + l);
+            assert_eq!(cuboid.perimeter().to_bits(), polygon_perimeter.to_bits());
+            assert_eq!(Outline::new(vertices.to_vec()), Some(cuboid));
         }
     }
 
@@ -374,7 +445,8 @@ mod tests {
             Vec2::new(-2.0, -1.0),
         ])
         .unwrap();
-        assert!(o.cuboid.is_some());
+        assert_eq!(o, Outline::cuboid(2.0, 1.0).unwrap());
+        let p = Polygon::new(o.vertices()).unwrap();
         let mut seed = 12345u64;
         let mut next = || {
             seed ^= seed << 13;
@@ -384,7 +456,7 @@ mod tests {
         };
         for _ in 0..10_000 {
             let c = Vec2::new(next(), next());
-            let (a, b) = (o.touch_cuboid(c, 2.0, 1.0), o.touch_polygon(c));
+            let (a, b) = (o.touch(c), p.touch(c));
             assert_eq!(a.feature, b.feature, "{c:?}");
             for (x, y) in [(a.point, b.point), (a.direction, b.direction)] {
                 assert!((x - y).norm() < 1e-12, "{c:?}: {a:?} {b:?}");

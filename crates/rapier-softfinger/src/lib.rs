@@ -25,7 +25,7 @@
 //! for (x, towards) in [(-0.058, 0.0), (0.058, std::f64::consts::PI)] {
 //!     let body = world.bodies.insert(RigidBodyBuilder::fixed().translation(Vector::new(x, 0.0)));
 //!     let disc = world.colliders.insert_with_parent(ColliderBuilder::ball(0.010), body, &mut world.bodies);
-//!     let finger = SoftFingerBuilder::new(Fingertip::PAPER).pointing(towards).build();
+//!     let finger = SoftFingerBuilder::stiffness_of(Fingertip::PAPER).pointing(towards).build();
 //!     soft.insert_finger(disc, finger, &mut world.colliders).unwrap();
 //! }
 //! soft.step_world(&mut world, &(), &()); // instead of world.step()
@@ -40,9 +40,10 @@
 //!
 //! # Units
 //!
-//! The fingertip is given in the model's units (mm, N/mm²). The world's length
-//! unit is metres unless [`SoftFingerPipeline::with_meters_per_unit`] says
-//! otherwise; masses are kg and times s, so world forces are
+//! The fingertip's stiffness is given in the model's units (N/mm²), its
+//! radius once, as the ball collider's (read in mm through the world's
+//! unit). The world's length unit is metres unless
+//! [`SoftFingerPipeline::with_meters_per_unit`] says otherwise; masses are kg and times s, so world forces are
 //! kg·unit/s² (N for metres). Reports carry the model quantities in mm, rad
 //! and N, and the world force, point and torque in world units.
 //!
@@ -78,7 +79,7 @@
 //! [`Substepping::max_omega_dt`] (0.5 by default). The user's solver substeps
 //! are spread over the k parts, position-based kinematic bodies reach their
 //! targets in equal parts, and events of all parts are reported. At small dt
-//! nothing changes (k = 1). The `softgrasp` README has the accuracy table
+//! nothing changes (k = 1). The `softgrasp` workspace's docs/performance.md has the accuracy table
 //! against dt, from 1e-5 s to 1/60 s.
 //!
 //! # Pairs in reach, and how rigid contact is turned off
@@ -98,24 +99,13 @@
 //!
 //! # Speed
 //!
-//! Each step reads every registered collider and its body from Rapier's sets
-//! once (an object whose pairs lie far apart in the walk over the pairs, more
-//! often). A collider is read when its contacts (or neighbour pairs) are
-//! evaluated, so that the contact finds it still in the cache, and kept in a
-//! local, not stored; the colliders no pair needed (if any) are read after
-//! the contacts, in arena order (the order they lie in memory), unless the
-//! list is already known to be stale. If any collider moved far enough to
-//! make the neighbour list stale, the list is rebuilt then and the pairs it
-//! gained are evaluated in the same step. After a registration, all
-//! colliders are read first, in arena order, and the list is built before the
-//! contacts. A contact tests only what can change between steps: the user's
-//! collision groups of a pair are fixed at registration and tested once, when
-//! the pair enters the neighbour list.
-//!
-//! These reads go through Rapier's getters, which inline into the plugin only
-//! with link-time optimisation: the `softgrasp` workspace builds its release
-//! profile with `lto = "fat"` and `codegen-units = 1`, and its measured figures
-//! (README, section Performance) assume the same in the embedding application.
+//! A step evaluates each finger–object pair in reach once, and reads each
+//! registered collider and its body about once; a contact tests only what can
+//! change between steps (the user's collision groups of a pair are fixed at
+//! registration and tested when the pair enters the neighbour list). The
+//! reads go through Rapier's getters, which inline into the plugin only with
+//! link-time optimisation: build the application's release profile with
+//! `lto = "fat"` and `codegen-units = 1` for the plugin's full speed.
 //!
 //! # Features
 //!
@@ -138,18 +128,19 @@ pub use rapier2d_f64 as rapier;
 compile_error!("rapier-softfinger needs the feature `f32` (default) or `f64`");
 
 mod convert;
-pub mod error;
-pub mod finger;
-pub mod geometry;
-pub mod hooks;
-pub mod pipeline;
-pub mod report;
-pub mod scene;
+mod error;
+mod finger;
+mod geometry;
+mod pipeline;
+mod report;
 
 pub use error::SoftFingerError;
 pub use finger::{SoftFinger, SoftFingerBuilder};
-pub use hooks::SoftFingerHooks;
-pub use pipeline::{ContactTiming, PairFilter, SoftFingerPipeline, Substepping};
+pub use geometry::{Outline, Touch};
+pub use pipeline::{
+    ContactTiming, DEEP_FRACTION, KEEP_AWAKE_FRACTION, PairFilter, SoftFingerHooks,
+    SoftFingerPipeline, Substepping,
+};
 pub use report::{ContactEvent, ContactFlags, ContactReport, Feature};
 pub use softgrasp_model::Fingertip;
 

@@ -26,11 +26,11 @@ pub struct ContactFlags {
     /// The contact began this step.
     pub started: bool,
     /// The material angle φ reached the fingertip's base (0 or π): the shear
-    /// law (14) is evaluated at φ clamped to [`crate::pipeline::BASE_MARGIN`]
+    /// law (14) is evaluated at φ clamped to [`BASE_MARGIN`](softgrasp_model::fingertip::BASE_MARGIN)
     /// inside (0, π).
     pub at_base: bool,
     /// The finger centre is inside the object or within 1 % of r of its
-    /// surface (r_a ≤ [`crate::pipeline::DEEP_FRACTION`] r): only the radial
+    /// surface (r_a ≤ [`DEEP_FRACTION`](crate::DEEP_FRACTION) r): only the radial
     /// force acts, pushing out along the nearest face.
     pub deep_penetration: bool,
     /// |F_φ| reached μ F_r and the contact slipped.

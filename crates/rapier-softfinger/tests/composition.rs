@@ -3,20 +3,18 @@
 //! their meaning, users' own forces survive every step bit for bit, an idle plugin changes
 //! nothing, and the soft contact obeys Newton's third law.
 
+mod support;
+
 use rapier_softfinger::prelude::*;
 use rapier_softfinger::rapier::prelude::*;
 use std::sync::Mutex;
+use support::wide;
 
 /// Fingertip radius, world units (m): `Fingertip::PAPER` is r = 10 mm.
 const R: Real = 0.010;
 /// Object half extents (m).
 const HX: Real = 0.05;
 const HY: Real = 0.03;
-
-#[allow(clippy::useless_conversion)]
-fn wide(x: Real) -> f64 {
-    x.into()
-}
 
 fn world(gravity: bool) -> PhysicsWorld {
     let mut w = PhysicsWorld::new();
@@ -31,7 +29,7 @@ fn world(gravity: bool) -> PhysicsWorld {
 }
 
 fn paper_finger() -> SoftFinger {
-    SoftFingerBuilder::new(Fingertip::PAPER).build()
+    SoftFingerBuilder::stiffness_of(Fingertip::PAPER).build()
 }
 
 /// A fixed ground slab with its top face at y = 0.
@@ -116,7 +114,7 @@ fn rigid_contact_is_off_for_finger_object_pairs_only() {
     soft.insert_object(object, &mut w.colliders).unwrap();
     soft.insert_finger(
         finger,
-        SoftFingerBuilder::new(Fingertip::PAPER)
+        SoftFingerBuilder::stiffness_of(Fingertip::PAPER)
             .friction(0.5)
             .build(),
         &mut w.colliders,
@@ -411,7 +409,7 @@ fn users_forces_and_torques_survive_every_step_bit_for_bit() {
     soft.insert_finger(
         finger,
         // Contact direction -x (polar angle pi) at psi = pi/2 in the finger frame.
-        SoftFingerBuilder::new(Fingertip::PAPER)
+        SoftFingerBuilder::stiffness_of(Fingertip::PAPER)
             .local_rotation(std::f64::consts::FRAC_PI_2)
             .initial_shear(0.1)
             .build(),
@@ -522,7 +520,7 @@ fn soft_load_on_a_dynamic_finger_is_the_opposite_of_the_objects() {
     soft.insert_finger(
         finger,
         // Contact direction -x (polar angle pi) at psi = pi/2 in the finger frame.
-        SoftFingerBuilder::new(Fingertip::PAPER)
+        SoftFingerBuilder::stiffness_of(Fingertip::PAPER)
             .local_rotation(std::f64::consts::FRAC_PI_2)
             .initial_shear(0.15)
             .build(),

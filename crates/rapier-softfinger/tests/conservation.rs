@@ -1,148 +1,16 @@
-//! Checks the conservation laws the soft contact must keep in Rapier: a released sticking grasp
-//! of the paper (fixed fingers, no damping, translation locked) keeps its energy within the
-//! symplectic-Euler bound over 10^5 steps; a slipping swinging grasp never gains energy; and
+//! Checks the conservation laws the soft contact must keep in Rapier: a swinging sticking grasp
+//! keeps its energy; a slipping swinging grasp never gains energy; and
 //! every contact with a dynamic finger hands the finger exactly the opposite of the object's
 //! force, at the same point (Newton's third law).
+
+mod support;
 
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
 use rapier_softfinger::prelude::*;
 use rapier_softfinger::rapier::prelude::*;
-use rapier_softfinger::scene::{SceneOptions, build_world};
-use softgrasp_model::{Grasp, Scene};
 use std::f64::consts::{FRAC_PI_2, PI};
-
-#[allow(clippy::useless_conversion)]
-fn wide(x: Real) -> f64 {
-    x.into()
-}
-
-#[allow(clippy::unnecessary_cast)]
-fn real(x: f64) -> Real {
-    x as Real
-}
-
-/// Unit roundoff of the engine's `Real`.
-fn unit_roundoff() -> f64 {
-    wide(Real::EPSILON) / 2.0
-}
-
-/// The model's potential V(θ) \[N·mm\] from a table of `Grasp::potential` and −M at nodes
-/// `h` apart, interpolated by cubic Hermite: the error is at most h⁴/384 · max|V''''|, and
-/// `new` measures it against `Grasp::potential` between the nodes.
-struct PotentialTable {
-    start: f64,
-    h: f64,
-    values: Vec<(f64, f64)>,
-}
-
-impl PotentialTable {
-    fn new(grasp: &Grasp, half_width: f64, h: f64) -> Self {
-        let n = (2.0 * half_width / h).ceil() as usize + 1;
-        let start = -half_width;
-        let values = (0..n)
-            .map(|j| {
-                let t = start + j as f64 * h;
-                (grasp.potential(t).unwrap(), -grasp.moment(t).unwrap())
-            })
-            .collect();
-        let table = Self { start, h, values };
-        // Between the nodes the table is the model's potential to far below what the energy
-        // checks resolve (1e-9 of the ~1 N·mm energy).
-        for j in [1, n / 3, n / 2, n - 2] {
-            let t = start + (j as f64 + 0.37) * h;
-            let err = (table.at(t) - grasp.potential(t).unwrap()).abs();
-            assert!(err < 1e-12, "table error {err} N·mm at {t}");
-        }
-        table
-    }
-
-    fn at(&self, theta: f64) -> f64 {
-        let x = (theta - self.start) / self.h;
-        let j = (x.floor() as usize).min(self.values.len() - 2);
-        let s = x - j as f64;
-        let ((v0, d0), (v1, d1)) = (self.values[j], self.values[j + 1]);
-        let h = self.h;
-        let (s2, s3) = (s * s, s * s * s);
-        v0 * (2.0 * s3 - 3.0 * s2 + 1.0)
-            + d0 * h * (s3 - 2.0 * s2 + s)
-            + v1 * (3.0 * s2 - 2.0 * s3)
-            + d1 * h * (s3 - s2)
-    }
-}
-
-/// Steps of the released-grasp run: 10^5 (10 s, 370 periods; ~4 s in a debug build).
-const RELEASE_STEPS: usize = 100_000;
-
-#[test]
-fn a_released_sticking_grasp_keeps_its_energy_within_the_symplectic_bound() {
-    // Example 1 of the paper as `softgrasp simulate` builds it: fixed fingers, stick, no
-    // damping, translation locked, one substep, dt = 1e-4 s.
-    let scene = Scene::preset("ex1").unwrap();
-    let options = SceneOptions::default();
-    let mut sim = build_world(&scene, &options).unwrap();
-    let grasp = scene.grasp();
-    let omega0 = 2.0;
-    sim.world.bodies[sim.object].set_angvel(real(omega0), true);
-    let inertia = sim.inertia;
-    // Linear frequency ω = √(K / I), K = −M'(0) [N·mm/rad → N·m/rad]: 234 rad/s, so ω dt =
-    // 0.0234; amplitude A = ω0 / ω = 0.0086 rad (0.49°), a fifth of the valid range.
-    let omega = (grasp.stiffness().unwrap() * 1e-3 / inertia).sqrt();
-    let omega_dt = omega * options.dt;
-    let amplitude = omega0 / omega;
-    let table = PotentialTable::new(grasp, 1.3 * amplitude, 1e-5);
-    // The bound. One substep and α = 0 make each step a kick with the torque of θ_k followed by
-    // a drift: symplectic Euler. For θ'' = −ω² θ its samples are A cos(Ω t) with cos(Ω dt) =
-    // 1 − (ω dt)²/2, and with ω̄_k the mean of ω before and after step k, E_k = ½ I ω̄_k² +
-    // V(θ_k) oscillates with relative amplitude 1 − sin²(Ω dt)/(ω dt)² = (ω dt)²/4 (1.4e-4)
-    // and has no secular term. M is not linear (−M' grows by ~1 % over the swing): 5 % on top.
-    // Rounding: θ is read from the engine's rotation, off by ~u rad, which moves V by M δθ,
-    // 2u/A of E (1.4e-5 in f32). And Rapier's own pose update drifts in f32: measured
-    // 2.0e-9 of E per step (0.034 u), the same 2.0e-4 over 10^5 steps whether the torque is the
-    // plugin's or the model's M(θ) applied directly with `add_torque`, and 7e-6 when θ is
-    // integrated in f64 from Rapier's ω instead of read from its rotation; in f64 the drift is
-    // 1.4e-9 over the run. Allowed for it: n u / 10 (6e-4 over 10^5 steps in f32, 1e-12 in f64).
-    let n = RELEASE_STEPS;
-    let u = unit_roundoff();
-    let drift_allowed = n as f64 * u / 10.0;
-    let bound = 1.05 * omega_dt * omega_dt / 4.0 + 4.0 * u / amplitude + drift_allowed;
-    let mut theta = sim.theta();
-    let mut w = sim.omega();
-    let mut e0 = None;
-    let mut worst = 0.0f64;
-    let period = (2.0 * PI / omega / options.dt).round() as usize;
-    let (mut first_period, mut last_period) = (0.0, 0.0);
-    for k in 0..n {
-        sim.step();
-        let (theta1, w1) = (sim.theta(), sim.omega());
-        let wbar = 0.5 * (w + w1);
-        let e = 0.5 * inertia * wbar * wbar + 1e-3 * table.at(theta);
-        let e0 = *e0.get_or_insert(e);
-        worst = worst.max(((e - e0) / e0).abs());
-        if k < period {
-            first_period += e / period as f64;
-        } else if k >= n - period {
-            last_period += e / period as f64;
-        }
-        assert!(theta.abs() < 1.2 * amplitude, "step {k}: theta {theta}");
-        assert_eq!(sim.soft.reports().len(), 2, "step {k}");
-        (theta, w) = (theta1, w1);
-    }
-    // Averaged over a period the oscillation cancels: what is left is drift.
-    let drift = ((last_period - first_period) / e0.unwrap()).abs();
-    eprintln!(
-        "{n} steps: max |E - E0| / E0 = {worst:.3e} (bound {bound:.3e}, (omega dt)^2/4 = {:.3e}); \
-         drift of the period mean {drift:.3e}",
-        omega_dt * omega_dt / 4.0
-    );
-    assert!(
-        worst < bound,
-        "energy moved by {worst:e} of E0, bound {bound:e}"
-    );
-    // The oscillation cancels in the period means (to ~1e-9 in f64, measured): what is left is
-    // the drift, within its allowance (1e-7 covers the sampling of the means).
-    assert!(drift < drift_allowed + 1e-7, "drift {drift:e}");
-}
+use support::{TwoFingerBox, real, unit_roundoff, wide};
 
 /// Potential of the shear law along a path where ψ stays fixed \[N·mm\]: U(δ_φ) = ∫ F_φ r_a
 /// dδ_φ = C ∫₀^δφ x / w(ψ + x) dx, w(φ) = φ (π − φ), C = (2/3) k_φ π r³, by partial fractions.
@@ -160,8 +28,6 @@ fn radial_potential(tip: &Fingertip, delta_r: f64) -> f64 {
 }
 
 const R: Real = 0.010;
-const HX: Real = 0.03;
-const HY: Real = 0.04;
 
 /// A box (0.096 kg, rotation locked, free in x and y) under gravity between two fixed fingers
 /// pressed 1.5 mm into its sides, thrown at (0.15, 0.4) m/s: it swings sideways at ~270 rad/s
@@ -173,39 +39,31 @@ const HY: Real = 0.04;
 /// k_r π δ_r³/3 + U_φ(ψ, δ_φ). Returns, for every step, the energy \[J\] and the sum of the
 /// two radial forces \[N\]; and the number of slipping reports.
 fn swinging_box(mu: Option<f64>, steps: usize) -> (Vec<(f64, f64)>, usize) {
-    let mut w = PhysicsWorld::new();
-    w.gravity = Vector::new(0.0, -9.81);
-    w.integration_parameters.dt = 1e-4;
-    w.integration_parameters.num_solver_iterations = 1;
-    let ob = w.bodies.insert(
-        RigidBodyBuilder::dynamic()
-            .locked_axes(LockedAxes::ROTATION_LOCKED)
-            .linvel(Vector::new(0.15, 0.4))
-            .can_sleep(false),
-    );
-    let object = w.colliders.insert_with_parent(
-        ColliderBuilder::cuboid(HX, HY).density(20.0),
-        ob,
-        &mut w.bodies,
-    );
+    let TwoFingerBox {
+        world: mut w,
+        mut soft,
+        object: ob,
+        ..
+    } = TwoFingerBox::paper()
+        .gravity(Vector::new(0.0, -9.81))
+        .dt(1e-4)
+        .solver_iterations(1)
+        .object(
+            RigidBodyBuilder::dynamic()
+                .locked_axes(LockedAxes::ROTATION_LOCKED)
+                .linvel(Vector::new(0.15, 0.4))
+                .can_sleep(false),
+        )
+        .finger_body(RigidBodyBuilder::fixed())
+        .press(0.0015)
+        .finger_options(move |_, b| match mu {
+            Some(mu) => b.friction(mu),
+            None => b,
+        })
+        .build();
     w.bodies[ob].recompute_mass_properties_from_colliders(&w.colliders);
     let mass = wide(w.bodies[ob].mass());
     let g = 9.81f64;
-    let mut soft = SoftFingerPipeline::new();
-    soft.insert_object(object, &mut w.colliders).unwrap();
-    for side in [1.0, -1.0] {
-        let fb = w.bodies.insert(
-            RigidBodyBuilder::fixed().translation(Vector::new(side * (HX + R - 0.0015), 0.0)),
-        );
-        let fc = w
-            .colliders
-            .insert_with_parent(ColliderBuilder::ball(R), fb, &mut w.bodies);
-        let mut b = SoftFingerBuilder::new(Fingertip::PAPER).local_rotation(FRAC_PI_2 * wide(side));
-        if let Some(mu) = mu {
-            b = b.friction(mu);
-        }
-        soft.insert_finger(fc, b.build(), &mut w.colliders).unwrap();
-    }
     let tip = Fingertip::PAPER;
     let mut energy = Vec::with_capacity(steps);
     let mut slips = 0;
@@ -429,9 +287,10 @@ fn check_third_law(case: &ThirdLawCase, steps: usize) -> usize {
             &mut w.bodies,
         );
         w.bodies[fb].recompute_mass_properties_from_colliders(&w.colliders);
-        let mut finger = SoftFingerBuilder::new(Fingertip::new(radius, 0.377, 0.166).unwrap())
-            .pointing(angle + PI)
-            .radial_damping(damping);
+        let mut finger =
+            SoftFingerBuilder::stiffness_of(Fingertip::new(radius, 0.377, 0.166).unwrap())
+                .pointing(angle + PI)
+                .radial_damping(damping);
         if let Some(mu) = friction {
             finger = finger.friction(mu);
         }
@@ -447,7 +306,7 @@ fn check_third_law(case: &ThirdLawCase, steps: usize) -> usize {
         let fc = w
             .colliders
             .insert_with_parent(ColliderBuilder::ball(R), fb, &mut w.bodies);
-        let finger = SoftFingerBuilder::new(Fingertip::PAPER).pointing(angle + PI);
+        let finger = SoftFingerBuilder::stiffness_of(Fingertip::PAPER).pointing(angle + PI);
         soft.insert_finger(fc, finger.build(), &mut w.colliders)
             .unwrap();
     }

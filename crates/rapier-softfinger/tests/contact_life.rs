@@ -1,26 +1,19 @@
 //! Checks the life of one soft contact: how it starts (shear), ends and starts again, vertex
-//! contacts and rolling over a corner, the rolling law of NOTES section 4, the fingertip base,
+//! contacts and rolling over a corner, the rolling law of the model crate docs (section "The rolling law in a simulator"), the fingertip base,
 //! deep penetration, and that no state ever turns NaN.
+
+mod support;
 
 use rapier_softfinger::prelude::*;
 use rapier_softfinger::rapier::prelude::*;
 use std::f64::consts::{FRAC_PI_2, PI};
+use support::{real, wide};
 
 /// Fingertip radius, world units (m): `Fingertip::PAPER` is r = 10 mm.
 const R: Real = 0.010;
 /// Object half extents (m).
 const HX: Real = 0.05;
 const HY: Real = 0.03;
-
-#[allow(clippy::useless_conversion)]
-fn wide(x: Real) -> f64 {
-    x.into()
-}
-
-#[allow(clippy::unnecessary_cast)]
-fn real(x: f64) -> Real {
-    x as Real
-}
 
 /// Relative rounding of the engine's `Real`.
 fn eps() -> f64 {
@@ -119,7 +112,7 @@ fn above_top(x: Real, delta_r_mm: f64, angle: Real) -> Pose {
 /// A finger whose frame puts the contact direction -y of a top-face contact (world polar
 /// angle -pi/2) at polar angle `psi` when the finger body is not turned.
 fn facing_down(psi: f64) -> SoftFingerBuilder {
-    SoftFingerBuilder::new(Fingertip::PAPER).local_rotation(-FRAC_PI_2 - psi)
+    SoftFingerBuilder::stiffness_of(Fingertip::PAPER).local_rotation(-FRAC_PI_2 - psi)
 }
 
 fn assert_report_finite(c: &ContactReport) {
@@ -233,7 +226,7 @@ fn new_contact_angle_does_not_depend_on_how_the_finger_frame_is_wound() {
     // frame angle written one turn off.
     let cases = [(real(PI), 0.0), (0.0, PI), (0.0, -PI), (0.0, -3.0 * PI)];
     for (body_angle, local) in cases {
-        let finger = SoftFingerBuilder::new(Fingertip::PAPER)
+        let finger = SoftFingerBuilder::stiffness_of(Fingertip::PAPER)
             .local_rotation(local)
             .build();
         let mut rig = Rig::new(resting(), above_top(0.0, 1.0, body_angle), finger);
@@ -300,7 +293,7 @@ fn vertex_contact_pushes_along_the_line_from_vertex_to_centre() {
         let d = Vector::new(real(dir_angle.cos()), real(dir_angle.sin()));
         let centre = vertex + d * 0.008;
         // Contact direction (vertex - centre) has polar angle dir_angle + pi: psi = pi/2.
-        let finger = SoftFingerBuilder::new(Fingertip::PAPER)
+        let finger = SoftFingerBuilder::stiffness_of(Fingertip::PAPER)
             .local_rotation(dir_angle + PI - FRAC_PI_2)
             .initial_shear(shear)
             .build();
@@ -405,7 +398,7 @@ fn rolling_over_a_corner_goes_edge_vertex_edge_with_continuous_phi() {
 
 #[test]
 fn rolling_without_slip_along_a_face_keeps_the_shear() {
-    // NOTES section 4: a finger rolling without slip on a resting object. Here r_a = 9 mm
+    // The rolling law in a simulator (model crate docs): a finger rolling without slip on a resting object. Here r_a = 9 mm
     // (delta_r = 1 mm): moving +x by dx, the finger turns by -dx / r_a.
     let finger = facing_down(FRAC_PI_2).initial_shear(0.05).build();
     let mut rig = Rig::new(resting(), above_top(0.0, 1.0, 0.0), finger);
@@ -430,7 +423,7 @@ fn rolling_without_slip_along_a_face_keeps_the_shear() {
 
 #[test]
 fn sliding_without_turning_shears_by_distance_over_r_a() {
-    // NOTES section 4: a finger sliding (translating, stick) along the face shears the
+    // The rolling law in a simulator (model crate docs): a finger sliding (translating, stick) along the face shears the
     // contact: delta_phi grows by dx / r_a, psi stays.
     let finger = facing_down(FRAC_PI_2).build();
     let mut rig = Rig::new(resting(), above_top(0.0, 1.0, 0.0), finger);
@@ -453,7 +446,7 @@ fn sliding_without_turning_shears_by_distance_over_r_a() {
 
 #[test]
 fn fixed_finger_on_a_turning_object_advances_phi_by_one_plus_h_over_r_a() {
-    // NOTES section 4, third check: the object turns about its COM under a fixed finger;
+    // The rolling law in a simulator (model crate docs), third check: the object turns about its COM under a fixed finger;
     // d phi / d theta = 1 + h / r_a with h = HY = 30 mm. The object is a kinematic body here,
     // turned by 1e-4 rad per step; the finger is the kinematic one of the rig, held still.
     let finger = facing_down(FRAC_PI_2).build();
@@ -503,7 +496,7 @@ fn reaching_the_fingertip_base_is_flagged_and_finite() {
                 .drive(above_top(real(sign * 4e-5 * k as f64), 1.0, 0.0))
                 .unwrap();
             assert_report_finite(&c);
-            let margin = rapier_softfinger::pipeline::BASE_MARGIN;
+            let margin = softgrasp_model::fingertip::BASE_MARGIN;
             let past = c.phi <= margin || c.phi >= PI - margin;
             assert_eq!(c.flags.at_base, past, "{c:?}");
             flagged += past as usize;
@@ -564,7 +557,7 @@ fn kinematic_finger_through_the_object_and_back_never_makes_nan() {
         ),
         (0.012, resting()),
     ] {
-        let finger = SoftFingerBuilder::new(Fingertip::PAPER)
+        let finger = SoftFingerBuilder::stiffness_of(Fingertip::PAPER)
             .initial_shear(0.2)
             .friction(0.8)
             .radial_damping(1e-3)

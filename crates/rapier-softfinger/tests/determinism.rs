@@ -4,23 +4,12 @@
 //! Rayon pools of 1 and 2 threads (with `parallel`, where Rapier's pipeline uses them; the
 //! plugin itself runs on the calling thread).
 
+mod support;
+
 use rapier_softfinger::prelude::*;
 use rapier_softfinger::rapier::prelude::*;
 use std::f64::consts::PI;
-
-#[allow(clippy::useless_conversion)]
-fn wide(x: Real) -> f64 {
-    x.into()
-}
-
-#[allow(clippy::unnecessary_cast)]
-fn real(x: f64) -> Real {
-    x as Real
-}
-
-fn v(x: f64, y: f64) -> Vector {
-    Vector::new(real(x), real(y))
-}
+use support::{real, v, wide};
 
 struct Lively {
     world: PhysicsWorld,
@@ -94,7 +83,7 @@ fn lively(dt: f64) -> Lively {
     let left_co = world
         .colliders
         .insert_with_parent(ball_finger.clone(), left, &mut world.bodies);
-    let tip = SoftFingerBuilder::new(Fingertip::PAPER);
+    let tip = SoftFingerBuilder::stiffness_of(Fingertip::PAPER);
     soft.insert_finger(
         left_co,
         tip.pointing(0.0).friction(0.1).initial_shear(0.2).build(),

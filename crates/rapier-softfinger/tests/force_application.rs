@@ -4,14 +4,12 @@
 //! so the plugin's force is not biased against gravity as an impulse applied
 //! before the step would be.
 
-use rapier_softfinger::pipeline::{ContactTiming, Substepping};
+mod support;
+
 use rapier_softfinger::prelude::*;
 use rapier_softfinger::rapier::prelude::*;
-
-#[allow(clippy::useless_conversion)]
-fn wide(x: Real) -> f64 {
-    x.into()
-}
+use rapier_softfinger::{ContactTiming, Substepping};
+use support::wide;
 
 #[test]
 fn the_soft_force_changes_velocity_by_f_dt_over_m_and_position_like_gravity() {
@@ -40,7 +38,7 @@ fn the_soft_force_changes_velocity_by_f_dt_over_m_and_position_like_gravity() {
         soft.insert_object(co, &mut w.colliders).unwrap();
         soft.insert_finger(
             d,
-            SoftFingerBuilder::new(Fingertip::PAPER)
+            SoftFingerBuilder::stiffness_of(Fingertip::PAPER)
                 .pointing(std::f64::consts::PI)
                 .build(),
             &mut w.colliders,

@@ -55,7 +55,7 @@ fn scene(finger_pose: Pose) -> Scene {
     );
     let mut soft = SoftFingerPipeline::new();
     soft.insert_object(object, &mut world.colliders).unwrap();
-    let tip = SoftFingerBuilder::new(Fingertip::PAPER)
+    let tip = SoftFingerBuilder::stiffness_of(Fingertip::PAPER)
         .local_rotation(-FRAC_PI_2)
         .build();
     soft.insert_finger(finger, tip, &mut world.colliders)

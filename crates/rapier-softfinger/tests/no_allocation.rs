@@ -82,7 +82,7 @@ fn the_plugin_allocates_nothing_per_step_in_steady_state() {
             let d = w
                 .colliders
                 .insert_with_parent(ColliderBuilder::ball(0.010), f, &mut w.bodies);
-            let finger = SoftFingerBuilder::new(Fingertip::PAPER)
+            let finger = SoftFingerBuilder::stiffness_of(Fingertip::PAPER)
                 .pointing(towards)
                 .friction(0.8)
                 .build();

@@ -66,7 +66,7 @@ impl Rig {
             body,
             &mut self.world.bodies,
         );
-        let finger = SoftFingerBuilder::new(Fingertip::PAPER)
+        let finger = SoftFingerBuilder::stiffness_of(Fingertip::PAPER)
             .pointing(pointing)
             .build();
         self.soft

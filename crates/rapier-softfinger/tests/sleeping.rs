@@ -2,20 +2,16 @@
 //! sleeps; moving a kinematic finger or the user waking the object wakes it, and the soft
 //! contact acts again from that very step.
 
+mod support;
+
 use rapier_softfinger::prelude::*;
 use rapier_softfinger::rapier::prelude::*;
-use std::f64::consts::FRAC_PI_2;
+use support::{TwoFingerBox, wide};
 
 const R: Real = 0.010;
 const HX: Real = 0.03;
-const HY: Real = 0.04;
 /// Rapier's default time_until_sleep is 0.5 s: 500 steps of 1 ms.
 const SLEEP_WITHIN: usize = 700;
-
-#[allow(clippy::useless_conversion)]
-fn wide(x: Real) -> f64 {
-    x.into()
-}
 
 struct Grasp {
     world: PhysicsWorld,
@@ -29,40 +25,14 @@ impl Grasp {
     /// shear: the two radial forces cancel exactly (mirror-image geometry), so the box is at
     /// rest.
     fn new() -> Self {
-        let mut world = PhysicsWorld::new();
-        world.gravity = Vector::ZERO;
-        world.integration_parameters.dt = 1e-3;
-        let object = world
-            .bodies
-            .insert(RigidBodyBuilder::dynamic().can_sleep(true));
-        let object_co = world.colliders.insert_with_parent(
-            ColliderBuilder::cuboid(HX, HY).density(20.0),
-            object,
-            &mut world.bodies,
-        );
-        let mut soft = SoftFingerPipeline::new();
-        soft.insert_object(object_co, &mut world.colliders).unwrap();
-        let mut fingers = Vec::new();
-        for side in [1.0, -1.0] {
-            let b = world.bodies.insert(
-                RigidBodyBuilder::kinematic_position_based()
-                    .translation(Vector::new(side * (HX + R - 0.001), 0.0)),
-            );
-            let c =
-                world
-                    .colliders
-                    .insert_with_parent(ColliderBuilder::ball(R), b, &mut world.bodies);
-            let finger = SoftFingerBuilder::new(Fingertip::PAPER)
-                .local_rotation(FRAC_PI_2 * wide(side))
-                .build();
-            soft.insert_finger(c, finger, &mut world.colliders).unwrap();
-            fingers.push((b, c));
-        }
+        let g = TwoFingerBox::paper()
+            .object(RigidBodyBuilder::dynamic().can_sleep(true))
+            .build();
         Self {
-            world,
-            soft,
-            object,
-            fingers: [fingers[0], fingers[1]],
+            world: g.world,
+            soft: g.soft,
+            object: g.object,
+            fingers: g.fingers,
         }
     }
 

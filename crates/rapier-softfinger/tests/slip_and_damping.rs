@@ -2,23 +2,16 @@
 //! that without it the contact sticks; with it a released grasp only loses energy), and radial
 //! damping (amplitude decays, F_r never pulls).
 
+mod support;
+
 use rapier_softfinger::prelude::*;
 use rapier_softfinger::rapier::prelude::*;
 use std::f64::consts::{FRAC_PI_2, PI};
+use support::{TwoFingerBox, real, wide};
 
 const R: Real = 0.010;
 const HX: Real = 0.03;
 const HY: Real = 0.04;
-
-#[allow(clippy::useless_conversion)]
-fn wide(x: Real) -> f64 {
-    x.into()
-}
-
-#[allow(clippy::unnecessary_cast)]
-fn real(x: f64) -> Real {
-    x as Real
-}
 
 /// A kinematic finger above the top face of an object that never moves (dynamic, every axis
 /// locked), pressed 1 mm in, sliding along +x without turning, 0.02 mm per step for 12 mm
@@ -55,7 +48,7 @@ fn slide(finger: SoftFinger) -> Vec<ContactReport> {
 
 /// Contact direction -y (polar angle -pi/2) at psi = pi/2 in the finger frame.
 fn facing_down() -> SoftFingerBuilder {
-    SoftFingerBuilder::new(Fingertip::PAPER).local_rotation(-PI)
+    SoftFingerBuilder::stiffness_of(Fingertip::PAPER).local_rotation(-PI)
 }
 
 #[test]
@@ -115,40 +108,31 @@ fn shear_potential(tip: &Fingertip, psi: f64, delta_phi: f64) -> f64 {
 /// so each step is kick-drift symplectic Euler, and the plugin evaluates at the step start.
 /// Returns the energy [N mm] at every step and the number of slipping reports.
 fn released_box(mu: Option<f64>, steps: usize) -> (Vec<f64>, usize) {
-    let mut w = PhysicsWorld::new();
-    w.gravity = Vector::ZERO;
-    w.integration_parameters.dt = 1e-4;
-    w.integration_parameters.num_solver_iterations = 1;
-    let ob = w.bodies.insert(
-        RigidBodyBuilder::dynamic()
-            .locked_axes(LockedAxes::ROTATION_LOCKED | LockedAxes::TRANSLATION_LOCKED_X)
-            .linvel(Vector::new(0.0, 0.5)),
-    );
-    let object = w.colliders.insert_with_parent(
-        ColliderBuilder::cuboid(HX, HY).density(20.0),
-        ob,
-        &mut w.bodies,
-    );
+    let TwoFingerBox {
+        world: mut w,
+        mut soft,
+        object: ob,
+        ..
+    } = TwoFingerBox::paper()
+        .dt(1e-4)
+        .solver_iterations(1)
+        .object(
+            RigidBodyBuilder::dynamic()
+                .locked_axes(LockedAxes::ROTATION_LOCKED | LockedAxes::TRANSLATION_LOCKED_X)
+                .linvel(Vector::new(0.0, 0.5)),
+        )
+        .finger_body(RigidBodyBuilder::fixed())
+        .press(0.0015)
+        .finger_options(move |side, b| {
+            let b = b.initial_shear(0.3 * side);
+            match mu {
+                Some(mu) => b.friction(mu),
+                None => b,
+            }
+        })
+        .build();
     w.bodies[ob].recompute_mass_properties_from_colliders(&w.colliders);
     let mass = wide(w.bodies[ob].mass());
-    let mut soft = SoftFingerPipeline::new();
-    soft.insert_object(object, &mut w.colliders).unwrap();
-    for side in [1.0, -1.0] {
-        let fb = w.bodies.insert(
-            RigidBodyBuilder::fixed().translation(Vector::new(side * (HX + R - 0.0015), 0.0)),
-        );
-        let fc = w
-            .colliders
-            .insert_with_parent(ColliderBuilder::ball(R), fb, &mut w.bodies);
-        // Contact direction -side x at psi = pi/2.
-        let mut b = SoftFingerBuilder::new(Fingertip::PAPER)
-            .local_rotation(FRAC_PI_2 * wide(side))
-            .initial_shear(0.3 * wide(side));
-        if let Some(mu) = mu {
-            b = b.friction(mu);
-        }
-        soft.insert_finger(fc, b.build(), &mut w.colliders).unwrap();
-    }
     let tip = Fingertip::PAPER;
     let mut energy = Vec::with_capacity(steps);
     let mut slips = 0;
@@ -207,34 +191,21 @@ fn slipping_release_never_gains_energy() {
 /// A box free along x only between two fixed fingers pressed 1 mm into its sides, thrown
 /// sideways at 0.3 m/s. Returns the x positions and reports of every step.
 fn thrown_box(damping: f64) -> (Vec<f64>, Vec<ContactReport>) {
-    let mut w = PhysicsWorld::new();
-    w.gravity = Vector::ZERO;
-    w.integration_parameters.dt = 1e-4;
-    let ob = w.bodies.insert(
-        RigidBodyBuilder::dynamic()
-            .locked_axes(LockedAxes::ROTATION_LOCKED | LockedAxes::TRANSLATION_LOCKED_Y)
-            .linvel(Vector::new(0.3, 0.0)),
-    );
-    let object = w.colliders.insert_with_parent(
-        ColliderBuilder::cuboid(HX, HY).density(20.0),
-        ob,
-        &mut w.bodies,
-    );
-    let mut soft = SoftFingerPipeline::new();
-    soft.insert_object(object, &mut w.colliders).unwrap();
-    for side in [1.0, -1.0] {
-        let fb = w.bodies.insert(
-            RigidBodyBuilder::fixed().translation(Vector::new(side * (HX + R - 0.001), 0.0)),
-        );
-        let fc = w
-            .colliders
-            .insert_with_parent(ColliderBuilder::ball(R), fb, &mut w.bodies);
-        let finger = SoftFingerBuilder::new(Fingertip::PAPER)
-            .local_rotation(FRAC_PI_2 * wide(side))
-            .radial_damping(damping)
-            .build();
-        soft.insert_finger(fc, finger, &mut w.colliders).unwrap();
-    }
+    let TwoFingerBox {
+        world: mut w,
+        mut soft,
+        object: ob,
+        ..
+    } = TwoFingerBox::paper()
+        .dt(1e-4)
+        .object(
+            RigidBodyBuilder::dynamic()
+                .locked_axes(LockedAxes::ROTATION_LOCKED | LockedAxes::TRANSLATION_LOCKED_Y)
+                .linvel(Vector::new(0.3, 0.0)),
+        )
+        .finger_body(RigidBodyBuilder::fixed())
+        .finger_options(move |_, b| b.radial_damping(damping))
+        .build();
     let mut xs = Vec::new();
     let mut reports = Vec::new();
     for _ in 0..3000 {

@@ -3,22 +3,18 @@
 //! uninterrupted run.
 #![cfg(feature = "serde-serialize")]
 
+mod support;
+
 use rapier_softfinger::prelude::*;
 use rapier_softfinger::rapier::prelude::*;
-use std::f64::consts::FRAC_PI_2;
+use support::{TwoFingerBox, wide};
 
 const R: Real = 0.010;
 const HX: Real = 0.03;
-const HY: Real = 0.04;
 /// Snapshot step, release step, steps in all.
 const SNAPSHOT: usize = 120;
 const RELEASE: usize = 200;
 const STEPS: usize = 600;
-
-#[allow(clippy::useless_conversion)]
-fn wide(x: Real) -> f64 {
-    x.into()
-}
 
 struct Grasp {
     world: PhysicsWorld,
@@ -29,41 +25,31 @@ struct Grasp {
 /// A box under gravity held by two kinematic fingers, one sticking and one that may slip
 /// (with radial damping), turning at 3 rad/s when the run starts.
 fn grasp() -> Grasp {
-    let mut world = PhysicsWorld::new();
-    world.integration_parameters.dt = 5e-4;
-    let object_body = world.bodies.insert(
-        RigidBodyBuilder::dynamic()
-            .angvel(3.0)
-            .linvel(Vector::new(0.0, 0.05)),
-    );
-    let object = world.colliders.insert_with_parent(
-        ColliderBuilder::cuboid(HX, HY).density(20.0),
-        object_body,
-        &mut world.bodies,
-    );
-    let mut soft = SoftFingerPipeline::new();
-    soft.insert_object(object, &mut world.colliders).unwrap();
-    let mut fingers = [RigidBodyHandle::invalid(); 2];
-    for (i, side) in [1.0, -1.0].into_iter().enumerate() {
-        let body = world.bodies.insert(
-            RigidBodyBuilder::kinematic_position_based()
-                .translation(Vector::new(side * (HX + R - 0.002), 0.01)),
-        );
-        let co =
-            world
-                .colliders
-                .insert_with_parent(ColliderBuilder::ball(R), body, &mut world.bodies);
-        // Contact direction -side x at psi = pi/2.
-        let mut finger = SoftFingerBuilder::new(Fingertip::PAPER)
-            .local_rotation(if side > 0.0 { FRAC_PI_2 } else { -FRAC_PI_2 })
-            .initial_shear(wide(side) * 0.05);
-        if i == 1 {
-            finger = finger.friction(0.4).radial_damping(2e-3);
-        }
-        soft.insert_finger(co, finger.build(), &mut world.colliders)
-            .unwrap();
-        fingers[i] = body;
-    }
+    let TwoFingerBox {
+        world,
+        soft,
+        fingers: [(right, _), (left, _)],
+        ..
+    } = TwoFingerBox::paper()
+        .gravity(Vector::Y * -9.81)
+        .dt(5e-4)
+        .object(
+            RigidBodyBuilder::dynamic()
+                .angvel(3.0)
+                .linvel(Vector::new(0.0, 0.05)),
+        )
+        .press(0.002)
+        .finger_y(0.01)
+        .finger_options(|side, finger| {
+            let finger = finger.initial_shear(side * 0.05);
+            if side < 0.0 {
+                finger.friction(0.4).radial_damping(2e-3)
+            } else {
+                finger
+            }
+        })
+        .build();
+    let fingers = [right, left];
     Grasp {
         world,
         soft,

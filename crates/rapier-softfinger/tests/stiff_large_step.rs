@@ -3,15 +3,12 @@
 //! does not grow, thanks to step splitting; and that without splitting the
 //! same grasp flies apart.
 
-use rapier_softfinger::pipeline::Substepping;
+mod support;
+
+use rapier_softfinger::Substepping;
 use rapier_softfinger::prelude::*;
 use rapier_softfinger::rapier::prelude::*;
-
-/// `Real` as `f64` in both builds.
-#[allow(clippy::useless_conversion)]
-fn wide(x: Real) -> f64 {
-    x.into()
-}
+use support::wide;
 
 /// The paper's example-1 box (0.3 kg, 100 × 120 mm) between two fixed soft
 /// fingers 2 mm into its sides, under gravity, the object free.
@@ -34,7 +31,7 @@ fn grasp(substepping: Substepping) -> (PhysicsWorld, SoftFingerPipeline, RigidBo
             world
                 .colliders
                 .insert_with_parent(ColliderBuilder::ball(0.010), b, &mut world.bodies);
-        let finger = SoftFingerBuilder::new(Fingertip::PAPER)
+        let finger = SoftFingerBuilder::stiffness_of(Fingertip::PAPER)
             .pointing(towards)
             .build();
         soft.insert_finger(d, finger, &mut world.colliders).unwrap();

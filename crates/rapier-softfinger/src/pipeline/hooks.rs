@@ -1,7 +1,7 @@
 //! The physics hooks the plugin steps Rapier with: the user's hooks, with
 //! Rapier's rigid contact turned off for finger–object pairs only.
 
-use crate::pipeline::SoftFingerPipeline;
+use super::SoftFingerPipeline;
 use crate::rapier::prelude::*;
 
 /// Wraps the user's [`PhysicsHooks`]. For a finger–object pair it returns
@@ -15,10 +15,18 @@ pub struct SoftFingerHooks<'a> {
 }
 
 impl<'a> SoftFingerHooks<'a> {
-    /// The plugin's hooks around `user`.
+    /// The plugin's hooks around `user` (also [`SoftFingerPipeline::hooks`]).
     #[must_use]
     pub fn new(soft: &'a SoftFingerPipeline, user: &'a dyn PhysicsHooks) -> Self {
         Self { soft, user }
+    }
+}
+
+impl SoftFingerPipeline {
+    /// The plugin's hooks around the user's.
+    #[must_use]
+    pub fn hooks<'a>(&'a self, user: &'a dyn PhysicsHooks) -> SoftFingerHooks<'a> {
+        SoftFingerHooks::new(self, user)
     }
 }
 
