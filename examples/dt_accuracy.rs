@@ -8,8 +8,8 @@
 //!
 //! `cargo run --release --example dt_accuracy`
 
-use rapier_softfinger::pipeline::Substepping;
-use rapier_softfinger::scene::{SceneOptions, build_world};
+use rapier_softfinger::Substepping;
+use softgrasp::scene_world::{SceneOptions, build_world};
 use softgrasp::simulate::release_with;
 use softgrasp_model::Scene;
 

@@ -86,7 +86,7 @@ fn main() {
         );
         soft.insert_finger(
             disc,
-            SoftFingerBuilder::new(Fingertip::PAPER)
+            SoftFingerBuilder::stiffness_of(Fingertip::PAPER)
                 .pointing(towards)
                 .friction(1.0)
                 .build(),

@@ -4,7 +4,7 @@
 //! `cargo run --release --example paper_example_1`
 
 fn main() -> std::process::ExitCode {
-    match softgrasp::demo::paper_example("ex1") {
+    match softgrasp::example_tables::paper_example("ex1") {
         Ok(text) => {
             print!("{text}");
             std::process::ExitCode::SUCCESS

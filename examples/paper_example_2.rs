@@ -4,7 +4,7 @@
 //! `cargo run --release --example paper_example_2`
 
 fn main() -> std::process::ExitCode {
-    match softgrasp::demo::paper_example("ex2") {
+    match softgrasp::example_tables::paper_example("ex2") {
         Ok(text) => {
             print!("{text}");
             std::process::ExitCode::SUCCESS

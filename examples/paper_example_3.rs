@@ -4,7 +4,7 @@
 //! `cargo run --release --example paper_example_3`
 
 fn main() -> std::process::ExitCode {
-    match softgrasp::demo::paper_example("ex3") {
+    match softgrasp::example_tables::paper_example("ex3") {
         Ok(text) => {
             print!("{text}");
             std::process::ExitCode::SUCCESS

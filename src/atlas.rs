@@ -1,4 +1,4 @@
-//! `softgrasp atlas`: which stability criteria hold for a symmetric
+//! The atlas: which stability criteria hold for a symmetric
 //! two-finger grasp, over the contact height l and the half width h.
 //!
 //! The base scene gives the object (mass m, height H), the fingertip (from
@@ -27,11 +27,11 @@
 //!
 //! The grid runs on all cores (rayon).
 
-use crate::cli::{CliError, write_file};
-use crate::plot::{PlotError, draw_err, f, real};
-use crate::theta::ThetaRange;
+use crate::chart::{PlotError, WIDTH, draw_err};
+use crate::scene_world::{SceneOptions, build_world};
+use crate::units::{f, real};
+use plotters::coord::Shift;
 use plotters::prelude::*;
-use rapier_softfinger::scene::{SceneOptions, build_world};
 use rayon::prelude::*;
 use softgrasp_model::error::show;
 use softgrasp_model::hard::STANDARD_GRAVITY;
@@ -40,7 +40,7 @@ use softgrasp_model::stability;
 use softgrasp_model::{Fingertip, InputError, Scene, SceneFile};
 use std::f64::consts::PI;
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// |θ| \[deg\] beyond which the dynamic run counts the object as dropped.
 pub const MAX_THETA_DEG: f64 = 10.0;
@@ -85,6 +85,79 @@ impl AtlasBase {
         }
     }
 
+    /// Checks that the atlas can map `scene`: a rectangle held on its two
+    /// side faces by two fingertips alike, with the same radial preload and
+    /// mirrored contact angles (φ_2(0) = π − φ_1(0)). Anything else is
+    /// refused with one line naming what does not map, rather than drawn
+    /// as a different grasp. The shear preloads are replaced by the
+    /// weight-carrying one ([`AtlasBase::weight_shear`]).
+    pub fn check_mappable(scene: &Scene) -> Result<(), InputError> {
+        let refuse = |field: &str, value: String, why: &str| {
+            Err(InputError::new(
+                field,
+                value,
+                format!("cannot be mapped: the atlas maps {why}"),
+            ))
+        };
+        let what = "a symmetric two-finger grasp of a rectangle on its side faces";
+        let n = scene.contacts.len();
+        if n != 2 {
+            return refuse("contacts", format!("{n} contacts"), what);
+        }
+        let p = &scene.polygon;
+        let axis_aligned = p.len() == 4
+            && (0..4).all(|k| {
+                let e = p[(k + 1) % 4] - p[k];
+                e.x.abs() <= 1e-9 * e.norm() || e.y.abs() <= 1e-9 * e.norm()
+            });
+        if !axis_aligned {
+            return refuse(
+                "object.polygon",
+                format!("{} vertices", p.len()),
+                &format!("{what} (an axis-aligned rectangle)"),
+            );
+        }
+        let (a, b) = (&scene.contacts[0], &scene.contacts[1]);
+        let faces =
+            (a.face_angle.cos() - 1.0).abs() < 1e-9 && (b.face_angle.cos() + 1.0).abs() < 1e-9;
+        if !faces {
+            return refuse(
+                "contacts[].face_deg",
+                format!(
+                    "{} and {}",
+                    show(a.face_angle.to_degrees()),
+                    show(b.face_angle.to_degrees())
+                ),
+                &format!("{what} (faces at 0 and 180 deg)"),
+            );
+        }
+        if a.fingertip != b.fingertip {
+            return refuse(
+                "contacts[1].finger",
+                format!("radius {} mm", show(b.fingertip.radius)),
+                &format!("{what} (both fingertips alike)"),
+            );
+        }
+        if a.delta_r0 != b.delta_r0 {
+            return refuse(
+                "contacts[1].delta_r0",
+                show(b.delta_r0),
+                &format!("{what} (one radial preload, here {} mm)", show(a.delta_r0)),
+            );
+        }
+        if (a.phi0 + b.phi0 - PI).abs() > 1e-9 {
+            return refuse(
+                "contacts[1].phi0_deg",
+                show(b.phi0.to_degrees()),
+                &format!(
+                    "{what} (phi_2(0) = 180 deg - phi_1(0) = {} deg)",
+                    show(180.0 - a.phi0.to_degrees())
+                ),
+            );
+        }
+        Ok(())
+    }
+
     /// The shear preload δ_φ \[rad\] at which one contact's shear force
     /// carries half the weight: F_φ(δ_φ) = m g / 2.
     #[must_use]
@@ -100,11 +173,12 @@ impl AtlasBase {
         let d = self.weight_shear().to_degrees();
         let contact = |l: f64, phi0: f64, dphi: f64| ContactSpec {
             l,
-            h,
+            h: Some(h),
             phi0_deg: phi0.to_degrees(),
             delta_r0: self.delta_r0,
             delta_phi0_deg: dphi,
             face_deg: None,
+            face: None,
             finger: None,
             mu: Some(self.mu),
         };
@@ -266,10 +340,27 @@ pub fn grid(
         .iter()
         .flat_map(|&h| ls.iter().map(move |&l| (l, h)))
         .collect();
-    points
+    let done = AtomicUsize::new(0);
+    let total = points.len();
+    // A progress line on standard error when the grid takes a while: the
+    // dynamic check of a few dozen cells, or thousands without it.
+    let report = total >= if dynamic.is_some() { 20 } else { 2000 };
+    let step = (total / 20).max(1);
+    let cells = points
         .par_iter()
-        .map(|&(l, h)| cell(base, l, h, dynamic))
-        .collect()
+        .map(|&(l, h)| {
+            let c = cell(base, l, h, dynamic);
+            let k = done.fetch_add(1, Ordering::Relaxed) + 1;
+            if report && (k % step == 0 || k == total) {
+                eprint!("\ratlas: {k}/{total} cells");
+            }
+            c
+        })
+        .collect();
+    if report {
+        eprintln!();
+    }
+    cells
 }
 
 /// The atlas as CSV: `l_mm,h_mm,delta_phi0_deg,hard_12,theorem1_preload,
@@ -278,7 +369,7 @@ pub fn grid(
 /// does not exist.
 #[must_use]
 pub fn to_csv(cells: &[Cell]) -> String {
-    use crate::output::cell as c;
+    use crate::number::cell as c;
     let mut o = String::from(
         "l_mm,h_mm,delta_phi0_deg,hard_12,theorem1_preload,theorem2,moment_stable,max_M_over_theta,K,range_lo_deg,range_hi_deg,dynamic_held,max_theta_deg,max_drift_mm,note\n",
     );
@@ -368,6 +459,46 @@ fn criteria(mu: f64) -> Vec<(String, Box<Pick>)> {
     ]
 }
 
+/// For each of the four criteria, its title and the count of (holds, cells)
+/// below and above the COM.
+#[must_use]
+pub fn criterion_tallies(cells: &[Cell], mu: f64) -> Vec<(String, [(usize, usize); 2])> {
+    criteria(mu)
+        .into_iter()
+        .map(|(name, pick)| {
+            let t = tally(cells, pick.as_ref());
+            (name, t)
+        })
+        .collect()
+}
+
+/// The title lines and the legend with the base's numbers.
+fn draw_header(
+    top: &DrawingArea<SVGBackend<'_>, Shift>,
+    title: &str,
+    base: &AtlasBase,
+) -> Result<(), PlotError> {
+    let mut lines: Vec<String> = title.lines().map(str::to_string).collect();
+    lines.push(format!(
+        "green: holds, grey: fails, white: no grasp; black line: the COM's height (l = 0). m = {} kg, H = {} mm, r = {} mm, δ_r(0) = {} mm, φ_1(0) = {}°",
+        show(base.mass),
+        show(base.height),
+        show(base.finger.radius),
+        show(base.delta_r0),
+        crate::number::sig(base.phi0.to_degrees(), 4)
+    ));
+    for (i, line) in lines.iter().enumerate() {
+        let size = if i == 0 { 18 } else { 13 };
+        top.draw(&Text::new(
+            line.clone(),
+            (12, 6 + 24 * i as i32),
+            ("sans-serif", size).into_font(),
+        ))
+        .map_err(draw_err)?;
+    }
+    Ok(())
+}
+
 /// The atlas as SVG: four maps (one per criterion) of l \[mm\] against h
 /// \[mm\], each cell green where the criterion holds and grey where it fails;
 /// the line l = 0 is the COM's height.
@@ -390,27 +521,10 @@ pub fn to_svg(
     let (h0, h1) = (hs[0] - dh, hs[hs.len() - 1] + dh);
     let mut buf = String::new();
     {
-        let root = SVGBackend::with_string(&mut buf, (crate::plot::WIDTH, 900)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut buf, (WIDTH, 900)).into_drawing_area();
         root.fill(&WHITE).map_err(draw_err)?;
         let (top, rest) = root.split_vertically(78);
-        let mut lines: Vec<String> = title.lines().map(str::to_string).collect();
-        lines.push(format!(
-            "green: holds, grey: fails, white: no grasp; black line: the COM's height (l = 0). m = {} kg, H = {} mm, r = {} mm, δ_r(0) = {} mm, φ_1(0) = {}°",
-            show(base.mass),
-            show(base.height),
-            show(base.finger.radius),
-            show(base.delta_r0),
-            crate::output::sig(base.phi0.to_degrees(), 4)
-        ));
-        for (i, line) in lines.iter().enumerate() {
-            let size = if i == 0 { 18 } else { 13 };
-            top.draw(&Text::new(
-                line.clone(),
-                (12, 6 + 24 * i as i32),
-                ("sans-serif", size).into_font(),
-            ))
-            .map_err(draw_err)?;
-        }
+        draw_header(&top, title, base)?;
         let panels = rest.split_evenly((2, 2));
         for (area, (name, pick)) in panels.iter().zip(criteria(base.mu)) {
             let t = tally(cells, pick.as_ref());
@@ -458,225 +572,4 @@ pub fn to_svg(
         root.present().map_err(draw_err)?;
     }
     Ok(buf)
-}
-
-/// Arguments of `softgrasp atlas`.
-#[derive(Debug, clap::Args)]
-pub struct AtlasArgs {
-    /// A scene file giving the object, fingertip, φ(0) and δ_r(0) (default: --preset ex1).
-    #[arg(long, value_name = "FILE", conflicts_with = "preset")]
-    pub scene: Option<PathBuf>,
-    /// A built-in scene: ex1, ex2 or ex3.
-    #[arg(long, value_name = "NAME")]
-    pub preset: Option<String>,
-    /// The map (must end in .svg).
-    #[arg(long, value_name = "FILE.svg")]
-    pub out: PathBuf,
-    /// Also write every cell's numbers to this CSV.
-    #[arg(long, value_name = "FILE.csv")]
-    pub csv: Option<PathBuf>,
-    /// Half widths h START:STOP:STEP \[mm\].
-    #[arg(
-        long = "h-mm",
-        value_name = "START:STOP:STEP",
-        default_value = "10:60:5",
-        allow_hyphen_values = true
-    )]
-    pub h_mm: String,
-    /// Contact heights l START:STOP:STEP \[mm\] (default: 21 heights from r above the bottom to r below the top).
-    #[arg(
-        long = "l-mm",
-        value_name = "START:STOP:STEP",
-        allow_hyphen_values = true
-    )]
-    pub l_mm: Option<String>,
-    /// Friction coefficient of the hard-finger criterion (12).
-    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
-    pub mu: f64,
-    /// Perturbation: initial angular velocity of the object \[rad/s\].
-    #[arg(
-        long,
-        value_name = "RAD_PER_S",
-        default_value_t = 1.0,
-        allow_hyphen_values = true
-    )]
-    pub omega0: f64,
-    /// Simulated time of each dynamic check \[s\].
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 0.2,
-        allow_hyphen_values = true
-    )]
-    pub duration: f64,
-    /// Time step of the dynamic checks \[s\].
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 1e-4,
-        allow_hyphen_values = true
-    )]
-    pub dt: f64,
-    /// Lock the object's translation in the dynamic check (the paper's
-    /// rotation-only setting); by default it is free under gravity.
-    #[arg(long)]
-    pub lock_translation: bool,
-    /// Skip the dynamic check.
-    #[arg(long)]
-    pub no_sim: bool,
-}
-
-fn positive_in(flag: &str, x: f64, max: f64, unit: &str) -> Result<f64, InputError> {
-    if x.is_finite() && x > 0.0 && x <= max {
-        Ok(x)
-    } else {
-        Err(InputError::new(
-            flag,
-            show(x),
-            format!("must be in (0, {}] {unit}", show(max)),
-        ))
-    }
-}
-
-/// `softgrasp atlas`.
-pub fn run(a: &AtlasArgs, out: &mut dyn std::io::Write) -> Result<(), CliError> {
-    crate::plot::check_svg_path("--out", &a.out)?;
-    let scene = match (&a.scene, &a.preset) {
-        (Some(p), _) => Scene::load(p)?,
-        (None, Some(n)) => Scene::preset(n)?,
-        (None, None) => Scene::preset("ex1")?,
-    };
-    if !(a.mu.is_finite() && a.mu >= 0.0) {
-        return Err(InputError::new("--mu", show(a.mu), "must be a finite number >= 0").into());
-    }
-    if !a.omega0.is_finite() || a.omega0.abs() > 100.0 {
-        return Err(
-            InputError::new("--omega0", show(a.omega0), "must be in [-100, 100] rad/s").into(),
-        );
-    }
-    positive_in("--duration", a.duration, 10.0, "s")?;
-    positive_in("--dt", a.dt, 1e-3, "s")?;
-    let steps = a.duration / a.dt;
-    if steps > 1e6 {
-        return Err(InputError::new(
-            "--duration",
-            show(a.duration),
-            format!(
-                "asks for {} steps per cell; at most 1000000 (raise --dt)",
-                show(steps.round())
-            ),
-        )
-        .into());
-    }
-    let base = AtlasBase::from_scene(&scene, a.mu);
-    if base.delta_r0 <= 0.0 {
-        return Err(InputError::new(
-            "contacts[0].delta_r0",
-            show(base.delta_r0),
-            "must be > 0 mm for the atlas: without a radial preload there is no grasp",
-        )
-        .into());
-    }
-    let hs = ThetaRange::parse("--h-mm", &a.h_mm)?.values();
-    if let Some(h) = hs.iter().find(|h| **h <= 0.0) {
-        return Err(InputError::new(
-            "--h-mm",
-            &a.h_mm,
-            format!("every h must be > 0 mm; {} is not", show(*h)),
-        )
-        .into());
-    }
-    let ls = match &a.l_mm {
-        Some(t) => ThetaRange::parse("--l-mm", t)?.values(),
-        None => {
-            let top = 0.5 * base.height - base.finger.radius;
-            if top <= 0.0 {
-                return Err(InputError::new(
-                    "object.height",
-                    show(base.height),
-                    "must exceed the fingertip's diameter for the default --l-mm",
-                )
-                .into());
-            }
-            (0..21)
-                .map(|k| -top + 2.0 * top * f64::from(k) / 20.0)
-                .collect()
-        }
-    };
-    if let Some(l) = ls.iter().find(|l| l.abs() >= 0.5 * base.height) {
-        return Err(InputError::new(
-            "--l-mm",
-            a.l_mm.clone().unwrap_or_default(),
-            format!(
-                "every |l| must be below H/2 = {} mm; {} is not",
-                show(0.5 * base.height),
-                show(*l)
-            ),
-        )
-        .into());
-    }
-    if hs.len() * ls.len() > 20_000 {
-        return Err(InputError::new(
-            "--h-mm",
-            &a.h_mm,
-            "with --l-mm asks for more than 20000 cells",
-        )
-        .into());
-    }
-    let dynamic = DynamicOptions {
-        omega0: a.omega0,
-        duration: a.duration,
-        dt: a.dt,
-        lock_translation: a.lock_translation,
-    };
-    let started = std::time::Instant::now();
-    let cells = grid(&base, &ls, &hs, (!a.no_sim).then_some(&dynamic));
-    let elapsed = started.elapsed().as_secs_f64();
-    let title = format!(
-        "{}: where a symmetric grasp carrying its weight is stable\ndynamic check: kick ω₀ = {} rad/s, {} s, dt = {} s, {}",
-        scene.name,
-        show(a.omega0),
-        show(a.duration),
-        show(a.dt),
-        if a.lock_translation {
-            "translation locked"
-        } else {
-            "object free under gravity"
-        }
-    );
-    let svg =
-        to_svg(&cells, &ls, &hs, &base, &title).map_err(|e| crate::plot::cli_error(e, &a.out))?;
-    write_file(&a.out, &svg)?;
-    if let Some(p) = &a.csv {
-        write_file(p, &to_csv(&cells))?;
-    }
-    let mut text = String::new();
-    let _ = writeln!(
-        text,
-        "{} cells ({} l x {} h) in {:.2} s on {} threads; shear preload delta_phi0 = -/+{} deg carries m g = {} N",
-        cells.len(),
-        ls.len(),
-        hs.len(),
-        elapsed,
-        rayon::current_num_threads(),
-        crate::output::sig(base.weight_shear().to_degrees(), 4),
-        crate::output::sig(base.mass * STANDARD_GRAVITY, 4)
-    );
-    for (name, pick) in criteria(base.mu) {
-        let t = tally(&cells, pick.as_ref());
-        let _ = writeln!(
-            text,
-            "{name}: holds above the COM in {}/{} cells, below it in {}/{}",
-            t[1].0, t[1].1, t[0].0, t[0].1
-        );
-    }
-    let _ = writeln!(text, "wrote {}", a.out.display());
-    if let Some(p) = &a.csv {
-        let _ = writeln!(text, "wrote {}", p.display());
-    }
-    out.write_all(text.as_bytes())
-        .map_err(|source| CliError::Io {
-            path: "stdout".into(),
-            source,
-        })
 }

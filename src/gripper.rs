@@ -1,7 +1,7 @@
-//! `softgrasp demo gripper`: a parallel-jaw gripper in Rapier picks a box off
-//! the ground, grasping it below its centre of mass, and takes a torque
-//! impulse; once with the plugin's soft fingertips and once with Rapier's
-//! rigid discs.
+//! The gripper of `softgrasp demo gripper`: a parallel-jaw gripper in
+//! Rapier picks a box off the ground, grasping it below its centre of mass,
+//! and takes a torque impulse; once with the plugin's soft fingertips and
+//! once with Rapier's rigid discs.
 //!
 //! The scene (metres, kg, s; gravity 9.81 m/s² along −y):
 //!
@@ -22,19 +22,17 @@
 //! Coulomb limit μ and a little radial damping. Rigid: the disc is an
 //! ordinary Rapier ball collider with friction μ.
 
-use crate::cli::{CliError, write_file};
-use crate::plot::{
-    Curve, Drawing, LineChart, PlotError, Shape, drawing_svg, f, fingertip_shapes, line_chart_svg,
-    real, vec2_mm,
+use crate::chart::{
+    Curve, Drawing, HEIGHT, LineChart, PlotError, RADIAL, SHEAR, Shape, WEIGHT, drawing_svg,
+    fingertip_shapes, line_chart_svg,
 };
+use crate::units::{f, real, vec2_mm};
 use plotters::style::{Color, RGBColor};
 use rapier_softfinger::prelude::*;
 use rapier_softfinger::rapier::prelude::*;
 use softgrasp_model::error::show;
 use softgrasp_model::{InputError, Vec2};
 use std::f64::consts::PI;
-use std::fmt::Write as _;
-use std::path::PathBuf;
 
 /// Box half width \[m\] (100 mm wide).
 pub const BOX_HX: f64 = 0.05;
@@ -228,53 +226,9 @@ impl Gripper {
         let tip_y = BOX_HY + options.l_mm * 1e-3;
         let mut jaws = Vec::new();
         for side in [1.0f64, -1.0] {
-            let x = side * (BOX_HX + TIP_R + OPEN_GAP);
-            let body = world.bodies.insert(
-                RigidBodyBuilder::dynamic()
-                    .translation(v(x, tip_y))
-                    .additional_mass_properties(MassProperties::new(
-                        Vector::ZERO,
-                        real(JAW_MASS),
-                        real(JAW_MASS * 1e-4),
-                    ))
-                    .can_sleep(false),
-            );
-            let tip = world.colliders.insert_with_parent(
-                ColliderBuilder::ball(real(TIP_R))
-                    .density(0.0)
-                    .friction(real(options.mu)),
-                body,
-                &mut world.bodies,
-            );
-            let bar_h = 0.5 * (PALM_Y - tip_y);
-            let bar = world.colliders.insert_with_parent(
-                ColliderBuilder::cuboid(real(0.004), real(bar_h))
-                    .translation(v(side * (TIP_R + 0.004), bar_h))
-                    .density(0.0)
-                    .sensor(true),
-                body,
-                &mut world.bodies,
-            );
-            world.bodies[body].recompute_mass_properties_from_colliders(&world.colliders);
-            let joint = PrismaticJointBuilder::new(Vector::X)
-                .local_anchor1(v(x, tip_y - PALM_Y))
-                .local_anchor2(Vector::ZERO)
-                .limits([real(-0.06), real(0.06)])
-                .motor_model(MotorModel::ForceBased)
-                .motor_velocity(real(-side * 0.15), real(200.0))
-                .motor_max_force(real(options.grip_n))
-                .contacts_enabled(false);
-            world.impulse_joints.insert(palm, body, joint, true);
-            if options.soft {
-                let finger = SoftFingerBuilder::new(softgrasp_model::Fingertip::PAPER)
-                    .pointing(if side > 0.0 { PI } else { 0.0 })
-                    .friction(options.mu)
-                    .radial_damping(options.radial_damping)
-                    .build();
-                soft.insert_finger(tip, finger, &mut world.colliders)
-                    .map_err(|e| InputError::new("gripper", "", e.to_string()))?;
-            }
-            jaws.push((body, tip, bar));
+            jaws.push(insert_jaw(
+                &mut world, &mut soft, palm, side, tip_y, &options,
+            )?);
         }
         Ok(Self {
             world,
@@ -332,24 +286,10 @@ impl Gripper {
     /// The drawing of the scene now.
     #[must_use]
     pub fn drawing(&self, title: &str) -> Drawing {
-        let mm_per_n = 4.0;
         let mut d = Drawing {
             title: title.to_string(),
             view: Some(((-110.0, 110.0), (-15.0, 275.0))),
             ..Drawing::default()
-        };
-        let rect = |co: &Collider| -> Vec<(f64, f64)> {
-            let c = co.shape().as_cuboid().map(|c| c.half_extents);
-            let Some(he) = c else { return vec![] };
-            let p = co.position();
-            [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)]
-                .iter()
-                .map(|&(sx, sy)| {
-                    let w = p.transform_point(Vector::new(he.x * real(sx), he.y * real(sy)));
-                    let q = vec2_mm(w);
-                    (q.x, q.y)
-                })
-                .collect()
         };
         d.shapes.push(Shape::Polygon {
             points: rect(&self.world.colliders[self.ground]),
@@ -361,6 +301,34 @@ impl Gripper {
             fill: RGBColor(200, 215, 235).mix(0.9),
             stroke: RGBColor(40, 60, 100),
         });
+        d.shapes.push(self.palm_shape());
+        for k in 0..self.jaws.len() {
+            self.draw_jaw(&mut d, k);
+        }
+        let com = vec2_mm(self.world.bodies[self.object].translation());
+        let w = BOX_MASS * 9.81;
+        d.shapes.push(Shape::Arrow {
+            from: (com.x, com.y),
+            to: (com.x, com.y - w * MM_PER_N),
+            color: WEIGHT,
+        });
+        d.legend = if self.options.soft {
+            vec![
+                (RADIAL, "F_r [N] (1 N = 4 mm)".into()),
+                (SHEAR, "F_φ [N]".into()),
+                (WEIGHT, "m g = 2.94 N".into()),
+            ]
+        } else {
+            vec![
+                (RADIAL, "normal force [N] (1 N = 4 mm)".into()),
+                (WEIGHT, "m g = 2.94 N".into()),
+            ]
+        };
+        d
+    }
+
+    /// The palm: a bar over both jaws, 25 mm beyond each.
+    fn palm_shape(&self) -> Shape {
         let palm = vec2_mm(self.world.bodies[self.palm].translation());
         let jx: Vec<f64> = self
             .jaws
@@ -368,7 +336,7 @@ impl Gripper {
             .map(|j| vec2_mm(self.world.bodies[j.0].translation()).x)
             .collect();
         let (x0, x1) = (jx[1] - 25.0, jx[0] + 25.0);
-        d.shapes.push(Shape::Polygon {
+        Shape::Polygon {
             points: vec![
                 (x0, palm.y),
                 (x1, palm.y),
@@ -377,77 +345,145 @@ impl Gripper {
             ],
             fill: RGBColor(110, 110, 120).mix(0.9),
             stroke: RGBColor(40, 40, 50),
+        }
+    }
+
+    /// Jaw `k`: its bar, and its fingertip with the contact force.
+    fn draw_jaw(&self, d: &mut Drawing, k: usize) {
+        let (body, tip, bar) = self.jaws[k];
+        d.shapes.push(Shape::Polygon {
+            points: rect(&self.world.colliders[bar]),
+            fill: RGBColor(110, 110, 120).mix(0.9),
+            stroke: RGBColor(40, 40, 50),
         });
-        for (k, &(body, tip, bar)) in self.jaws.iter().enumerate() {
-            d.shapes.push(Shape::Polygon {
-                points: rect(&self.world.colliders[bar]),
-                fill: RGBColor(110, 110, 120).mix(0.9),
-                stroke: RGBColor(40, 40, 50),
-            });
-            let centre = vec2_mm(self.world.colliders[tip].position().translation);
-            if self.options.soft {
-                let frame = f(self.world.bodies[body].rotation().angle())
-                    + if k == 0 { PI / 2.0 } else { -PI / 2.0 };
-                let contact = self
-                    .soft
-                    .report(tip, self.object_collider)
-                    .map(|r| (vec2_mm(r.point), r.f_r, r.f_phi));
-                d.shapes
-                    .extend(fingertip_shapes(centre, 10.0, frame, contact, mm_per_n));
-            } else {
-                let circle: Vec<(f64, f64)> = (0..48)
-                    .map(|i| {
-                        let p = centre + Vec2::from_angle(PI * i as f64 / 24.0) * 10.0;
-                        (p.x, p.y)
-                    })
-                    .collect();
-                d.shapes.push(Shape::Polygon {
-                    points: circle,
-                    fill: RGBColor(160, 160, 170).mix(0.9),
-                    stroke: RGBColor(40, 40, 50),
+        let centre = vec2_mm(self.world.colliders[tip].position().translation);
+        if self.options.soft {
+            let frame = f(self.world.bodies[body].rotation().angle())
+                + if k == 0 { PI / 2.0 } else { -PI / 2.0 };
+            let contact = self
+                .soft
+                .report(tip, self.object_collider)
+                .map(|r| (vec2_mm(r.point), r.f_r, r.f_phi));
+            d.shapes
+                .extend(fingertip_shapes(centre, 10.0, frame, contact, MM_PER_N));
+        } else {
+            self.draw_rigid_tip(d, tip, centre);
+        }
+    }
+
+    /// A rigid disc and the force of Rapier's contact on it, from the
+    /// contact pair's impulse over the step.
+    fn draw_rigid_tip(&self, d: &mut Drawing, tip: ColliderHandle, centre: Vec2) {
+        let circle: Vec<(f64, f64)> = (0..48)
+            .map(|i| {
+                let p = centre + Vec2::from_angle(PI * i as f64 / 24.0) * 10.0;
+                (p.x, p.y)
+            })
+            .collect();
+        d.shapes.push(Shape::Polygon {
+            points: circle,
+            fill: RGBColor(160, 160, 170).mix(0.9),
+            stroke: RGBColor(40, 40, 50),
+        });
+        if let Some(pair) = self
+            .world
+            .narrow_phase
+            .contact_pair(tip, self.object_collider)
+        {
+            let imp = pair.total_impulse();
+            let sign = if pair.collider1 == tip { 1.0 } else { -1.0 };
+            let force = Vec2::new(f(imp.x), f(imp.y)) * (sign / self.options.dt);
+            let n = force.norm();
+            if n > 1e-6 {
+                let u = force * (1.0 / n);
+                let p = centre + u * 10.0;
+                d.shapes.push(Shape::Arrow {
+                    from: (p.x, p.y),
+                    to: (p.x + force.x * MM_PER_N, p.y + force.y * MM_PER_N),
+                    color: RADIAL,
                 });
-                if let Some(pair) = self
-                    .world
-                    .narrow_phase
-                    .contact_pair(tip, self.object_collider)
-                {
-                    let imp = pair.total_impulse();
-                    let sign = if pair.collider1 == tip { 1.0 } else { -1.0 };
-                    let force = Vec2::new(f(imp.x), f(imp.y)) * (sign / self.options.dt);
-                    let n = force.norm();
-                    if n > 1e-6 {
-                        let u = force * (1.0 / n);
-                        let p = centre + u * 10.0;
-                        d.shapes.push(Shape::Arrow {
-                            from: (p.x, p.y),
-                            to: (p.x + force.x * mm_per_n, p.y + force.y * mm_per_n),
-                            color: crate::plot::RADIAL,
-                        });
-                    }
-                }
             }
         }
-        let com = vec2_mm(self.world.bodies[self.object].translation());
-        let w = BOX_MASS * 9.81;
-        d.shapes.push(Shape::Arrow {
-            from: (com.x, com.y),
-            to: (com.x, com.y - w * mm_per_n),
-            color: crate::plot::WEIGHT,
-        });
-        d.legend = if self.options.soft {
-            vec![
-                (crate::plot::RADIAL, "F_r [N] (1 N = 4 mm)".into()),
-                (crate::plot::SHEAR, "F_φ [N]".into()),
-                (crate::plot::WEIGHT, "m g = 2.94 N".into()),
-            ]
-        } else {
-            vec![
-                (crate::plot::RADIAL, "normal force [N] (1 N = 4 mm)".into()),
-                (crate::plot::WEIGHT, "m g = 2.94 N".into()),
-            ]
-        };
-        d
     }
+}
+
+/// Inserts the jaw on `side` (1 right, −1 left of the box): its body on a
+/// motorised prismatic joint of the palm, its fingertip disc at `tip_y`
+/// \[m\] (a soft finger when the run is soft) and its bar, a sensor.
+fn insert_jaw(
+    world: &mut PhysicsWorld,
+    soft: &mut SoftFingerPipeline,
+    palm: RigidBodyHandle,
+    side: f64,
+    tip_y: f64,
+    options: &GripperOptions,
+) -> Result<(RigidBodyHandle, ColliderHandle, ColliderHandle), InputError> {
+    let x = side * (BOX_HX + TIP_R + OPEN_GAP);
+    let body = world.bodies.insert(
+        RigidBodyBuilder::dynamic()
+            .translation(v(x, tip_y))
+            .additional_mass_properties(MassProperties::new(
+                Vector::ZERO,
+                real(JAW_MASS),
+                real(JAW_MASS * 1e-4),
+            ))
+            .can_sleep(false),
+    );
+    let tip = world.colliders.insert_with_parent(
+        ColliderBuilder::ball(real(TIP_R))
+            .density(0.0)
+            .friction(real(options.mu)),
+        body,
+        &mut world.bodies,
+    );
+    let bar_h = 0.5 * (PALM_Y - tip_y);
+    let bar = world.colliders.insert_with_parent(
+        ColliderBuilder::cuboid(real(0.004), real(bar_h))
+            .translation(v(side * (TIP_R + 0.004), bar_h))
+            .density(0.0)
+            .sensor(true),
+        body,
+        &mut world.bodies,
+    );
+    world.bodies[body].recompute_mass_properties_from_colliders(&world.colliders);
+    let joint = PrismaticJointBuilder::new(Vector::X)
+        .local_anchor1(v(x, tip_y - PALM_Y))
+        .local_anchor2(Vector::ZERO)
+        .limits([real(-0.06), real(0.06)])
+        .motor_model(MotorModel::ForceBased)
+        .motor_velocity(real(-side * 0.15), real(200.0))
+        .motor_max_force(real(options.grip_n))
+        .contacts_enabled(false);
+    world.impulse_joints.insert(palm, body, joint, true);
+    if options.soft {
+        let finger = SoftFingerBuilder::stiffness_of(softgrasp_model::Fingertip::PAPER)
+            .pointing(if side > 0.0 { PI } else { 0.0 })
+            .friction(options.mu)
+            .radial_damping(options.radial_damping)
+            .build();
+        soft.insert_finger(tip, finger, &mut world.colliders)
+            .map_err(|e| InputError::new("gripper", "", e.to_string()))?;
+    }
+    Ok((body, tip, bar))
+}
+
+/// Arrow scale of the drawings \[mm/N\].
+const MM_PER_N: f64 = 4.0;
+
+/// A cuboid collider's outline \[mm\] where it is now; empty for another
+/// shape.
+fn rect(co: &Collider) -> Vec<(f64, f64)> {
+    let c = co.shape().as_cuboid().map(|c| c.half_extents);
+    let Some(he) = c else { return vec![] };
+    let p = co.position();
+    [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)]
+        .iter()
+        .map(|&(sx, sy)| {
+            let w = p.transform_point(Vector::new(he.x * real(sx), he.y * real(sy)));
+            let q = vec2_mm(w);
+            (q.x, q.y)
+        })
+        .collect()
 }
 
 /// One sample of a run.
@@ -476,8 +512,6 @@ pub struct GripperRun {
     pub rise_before_mm: f64,
     /// Largest |θ| after the impulse \[deg\].
     pub max_theta_after_deg: f64,
-    /// θ at the end \[deg\].
-    pub theta_end_deg: f64,
     /// Mean θ over the last 0.2 s \[deg\].
     pub theta_mean_end_deg: f64,
     /// Half the peak-to-peak θ over the last 0.2 s \[deg\].
@@ -550,6 +584,28 @@ pub fn run_gripper(options: GripperOptions, frame_times: &[f64]) -> Result<Gripp
     }
     let theta_end = g.theta().to_degrees();
     let rise_end = g.box_y_mm() - y0;
+    let (mean, amplitude, period_after_s) = final_swing(&series, &o);
+    Ok(GripperRun {
+        theta_mean_end_deg: mean,
+        amplitude_end_deg: amplitude,
+        period_after_s,
+        options: o,
+        series,
+        theta_before_deg: theta_before,
+        rise_before_mm: rise_before,
+        max_theta_after_deg: max_after,
+        rise_end_mm: rise_end,
+        held: (rise_end - o.lift_mm).abs() < 20.0 && theta_end.abs() < 30.0,
+        frames,
+        wall_s: started.elapsed().as_secs_f64(),
+        steps,
+    })
+}
+
+/// The swing at the end of a run: the mean θ and half its peak-to-peak over
+/// the last 0.2 s \[deg\], and the mean period after the impulse from the
+/// upward crossings of that mean \[s\] (`None` without two).
+fn final_swing(series: &[Sample], o: &GripperOptions) -> (f64, f64, Option<f64>) {
     let tail: Vec<f64> = series
         .iter()
         .filter(|s| s.t >= o.duration() - 0.2)
@@ -567,26 +623,12 @@ pub fn run_gripper(options: GripperOptions, frame_times: &[f64]) -> Result<Gripp
         .collect();
     let period_after_s =
         (ups.len() >= 2).then(|| (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64);
-    Ok(GripperRun {
-        theta_mean_end_deg: mean,
-        amplitude_end_deg: if tail.is_empty() {
-            0.0
-        } else {
-            0.5 * (hi - lo)
-        },
-        period_after_s,
-        options: o,
-        series,
-        theta_before_deg: theta_before,
-        rise_before_mm: rise_before,
-        max_theta_after_deg: max_after,
-        theta_end_deg: theta_end,
-        rise_end_mm: rise_end,
-        held: (rise_end - o.lift_mm).abs() < 20.0 && theta_end.abs() < 30.0,
-        frames,
-        wall_s: started.elapsed().as_secs_f64(),
-        steps,
-    })
+    let amplitude = if tail.is_empty() {
+        0.0
+    } else {
+        0.5 * (hi - lo)
+    };
+    (mean, amplitude, period_after_s)
 }
 
 /// θ(t) of the runs on one chart (and the palm rise, for orientation).
@@ -606,6 +648,7 @@ pub fn theta_chart_svg(runs: &[&GripperRun]) -> Result<String, PlotError> {
             ),
             color,
             width: 2,
+            dashed: false,
             points: r.series.iter().map(|s| (s.t, s.theta_deg)).collect(),
         })
         .collect();
@@ -619,6 +662,7 @@ pub fn theta_chart_svg(runs: &[&GripperRun]) -> Result<String, PlotError> {
             label: format!("torque impulse at t = {} s", show(kick)),
             color: RGBColor(120, 120, 120),
             width: 1,
+            dashed: true,
             points: vec![(kick, lo), (kick, hi)],
         });
     }
@@ -633,219 +677,9 @@ pub fn theta_chart_svg(runs: &[&GripperRun]) -> Result<String, PlotError> {
             x_desc: "t [s]".into(),
             y_desc: "θ [deg]".into(),
             curves,
-            markers: vec![],
             zero_line: true,
+            ..LineChart::default()
         },
-        crate::plot::HEIGHT,
+        HEIGHT,
     )
-}
-
-/// The θ(t) table of the runs at the times `at` \[s\] (the nearest samples).
-#[must_use]
-pub fn theta_table(runs: &[&GripperRun], at: &[f64]) -> String {
-    let mut o = String::from("t [s]");
-    for r in runs {
-        let _ = write!(
-            o,
-            "  {:>14}",
-            if r.options.soft {
-                "soft θ [deg]"
-            } else {
-                "rigid θ [deg]"
-            }
-        );
-    }
-    o.push('\n');
-    for &t in at {
-        let _ = write!(o, "{t:>6.3}");
-        for r in runs {
-            let s = r
-                .series
-                .iter()
-                .min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()));
-            let th = s.map_or(f64::NAN, |s| s.theta_deg);
-            let _ = write!(o, "  {:>14}", crate::output::sig(th, 4));
-        }
-        o.push('\n');
-    }
-    o
-}
-
-/// The series as CSV: `t,theta_soft_deg,y_soft_mm,theta_rigid_deg,y_rigid_mm,lift_mm`.
-#[must_use]
-pub fn series_csv(soft: &GripperRun, rigid: &GripperRun) -> String {
-    use crate::output::cell;
-    let mut o = String::from("t,theta_soft_deg,y_soft_mm,theta_rigid_deg,y_rigid_mm,lift_mm\n");
-    for (a, b) in soft.series.iter().zip(&rigid.series) {
-        let _ = writeln!(
-            o,
-            "{},{},{},{},{},{}",
-            cell(Some(a.t)),
-            cell(Some(a.theta_deg)),
-            cell(Some(a.y_mm)),
-            cell(Some(b.theta_deg)),
-            cell(Some(b.y_mm)),
-            cell(Some(a.lift_mm))
-        );
-    }
-    o
-}
-
-/// A summary of one run in words and numbers.
-#[must_use]
-pub fn summary(r: &GripperRun) -> String {
-    format!(
-        "{}: before the impulse theta = {} deg, box raised {} mm (palm {} mm); after it max |theta| = {} deg; over the last 0.2 s theta = {} +/- {} deg{}; raised {} mm at the end: {} ({} steps, {:.2} s wall)",
-        if r.options.soft {
-            "soft fingertips"
-        } else {
-            "rigid discs    "
-        },
-        crate::output::sig(r.theta_before_deg, 3),
-        crate::output::sig(r.rise_before_mm, 4),
-        show(r.options.lift_mm),
-        crate::output::sig(r.max_theta_after_deg, 3),
-        crate::output::sig(r.theta_mean_end_deg, 3),
-        crate::output::sig(r.amplitude_end_deg, 3),
-        r.period_after_s.map_or(String::new(), |p| format!(
-            ", swinging with period {} ms",
-            crate::output::sig(p * 1e3, 3)
-        )),
-        crate::output::sig(r.rise_end_mm, 4),
-        if r.held { "held" } else { "NOT held" },
-        r.steps,
-        r.wall_s
-    )
-}
-
-/// Which demonstration.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum DemoName {
-    /// The parallel-jaw gripper, soft fingertips against rigid discs.
-    Gripper,
-}
-
-/// Arguments of `softgrasp demo`.
-#[derive(Debug, clap::Args)]
-pub struct DemoArgs {
-    /// The demonstration to run.
-    #[arg(value_enum)]
-    pub name: DemoName,
-    /// Directory for theta.svg, theta.csv and the frames (created if missing).
-    #[arg(long, value_name = "DIR", default_value = "out/gripper")]
-    pub out: PathBuf,
-    /// Contact height relative to the box's COM \[mm\]; negative is below.
-    #[arg(long = "l-mm", value_name = "MM", default_value_t = -30.0, allow_hyphen_values = true)]
-    pub l_mm: f64,
-    /// Grip force of each jaw's motor \[N\].
-    #[arg(
-        long,
-        value_name = "N",
-        default_value_t = 5.0,
-        allow_hyphen_values = true
-    )]
-    pub grip: f64,
-    /// Friction coefficient of the fingertips.
-    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
-    pub mu: f64,
-    /// Torque impulse on the box after the lift \[N*m*s\].
-    #[arg(
-        long,
-        value_name = "NMS",
-        default_value_t = 1.5e-3,
-        allow_hyphen_values = true
-    )]
-    pub impulse: f64,
-    /// Time step \[s\] (the soft contact rings at ~40 Hz).
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 2.5e-4,
-        allow_hyphen_values = true
-    )]
-    pub dt: f64,
-    /// Time observed after the impulse \[s\].
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 0.6,
-        allow_hyphen_values = true
-    )]
-    pub t_after: f64,
-}
-
-/// `softgrasp demo gripper`.
-pub fn run(a: &DemoArgs, out: &mut dyn std::io::Write) -> Result<(), CliError> {
-    let DemoName::Gripper = a.name;
-    let base = GripperOptions {
-        l_mm: a.l_mm,
-        grip_n: a.grip,
-        mu: a.mu,
-        impulse: a.impulse,
-        dt: a.dt,
-        t_after: a.t_after,
-        ..GripperOptions::default()
-    };
-    base.validate()?;
-    let kick = base.t_kick();
-    let frames = [0.0, base.t_close, kick - 0.01, kick + 0.05, base.duration()];
-    let io = |e: PlotError| crate::plot::cli_error(e, &a.out);
-    let soft = run_gripper(GripperOptions { soft: true, ..base }, &frames).map_err(io)?;
-    let rigid = run_gripper(
-        GripperOptions {
-            soft: false,
-            ..base
-        },
-        &frames,
-    )
-    .map_err(io)?;
-    let mut text = String::new();
-    let _ = writeln!(
-        text,
-        "parallel-jaw gripper, box 100 x 120 mm, 0.3 kg; contacts {} mm {} its COM; grip {} N per jaw, mu = {}, dt = {} s; torque impulse {} N*m*s at t = {} s",
-        show(a.l_mm.abs()),
-        if a.l_mm < 0.0 { "below" } else { "above" },
-        show(a.grip),
-        show(a.mu),
-        show(a.dt),
-        show(a.impulse),
-        show(kick)
-    );
-    let _ = writeln!(text, "{}", summary(&soft));
-    let _ = writeln!(text, "{}", summary(&rigid));
-    let mut at: Vec<f64> = vec![
-        0.0,
-        0.5 * base.t_close,
-        base.t_close,
-        base.t_close + 0.5 * base.t_lift,
-        kick - 0.001,
-    ];
-    at.extend((1..=10).map(|k| kick + 0.004 * f64::from(k)));
-    at.extend([kick + 0.1, kick + 0.2, base.duration()]);
-    let _ = writeln!(text, "\n{}", theta_table(&[&soft, &rigid], &at));
-    write_file(
-        &a.out.join("theta.svg"),
-        &theta_chart_svg(&[&soft, &rigid]).map_err(io)?,
-    )?;
-    write_file(&a.out.join("theta.csv"), &series_csv(&soft, &rigid))?;
-    for (run, kind) in [(&soft, "soft"), (&rigid, "rigid")] {
-        for (i, (_, svg)) in run.frames.iter().enumerate() {
-            write_file(&a.out.join(format!("frame_{kind}_{i}.svg")), svg)?;
-        }
-    }
-    let _ = writeln!(
-        text,
-        "wrote {}/theta.svg, theta.csv and frame_soft_*.svg, frame_rigid_*.svg at t = {} s",
-        a.out.display(),
-        frames
-            .iter()
-            .map(|t| format!("{t:.2}"))
-            .collect::<Vec<_>>()
-            .join(", ")
-    );
-    out.write_all(text.as_bytes())
-        .map_err(|source| CliError::Io {
-            path: "stdout".into(),
-            source,
-        })
 }

@@ -1,43 +1,34 @@
-//! Number formatting for tables: nothing non-finite ever reaches the output.
+//! Writing a command's results: files, and the text for standard output.
+//!
+//! Every failure becomes [`CliError::Io`] naming the file (or `stdout`), so
+//! that a full disk exits with code 1 and one line, never a panic.
 
-/// A finite number as the shortest text that reads back to the same `f64`;
-/// an empty cell for `None` or a non-finite value.
-#[must_use]
-pub fn cell(x: Option<f64>) -> String {
-    match x {
-        Some(v) if v.is_finite() => {
-            if v != 0.0 && !(1e-4..1e15).contains(&v.abs()) {
-                format!("{v:e}")
-            } else {
-                format!("{v}")
-            }
-        }
-        _ => String::new(),
-    }
+use crate::error::CliError;
+use std::io::Write;
+use std::path::Path;
+
+/// Writes `text` to `path`, creating parent directories.
+pub fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
+    write_bytes(path, text.as_bytes())
 }
 
-/// A finite number for JSON; `null` for `None` or a non-finite value.
-#[must_use]
-pub fn json(x: Option<f64>) -> serde_json::Value {
-    match x {
-        Some(v) if v.is_finite() => serde_json::Value::from(v),
-        _ => serde_json::Value::Null,
+/// Writes `bytes` to `path`, creating parent directories.
+pub fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+    let io = |source| CliError::Io {
+        path: path.display().to_string(),
+        source,
+    };
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(io)?;
     }
+    std::fs::write(path, bytes).map_err(io)
 }
 
-/// `x` with `digits` significant digits, for text meant to be read.
-#[must_use]
-pub fn sig(x: f64, digits: usize) -> String {
-    if !x.is_finite() {
-        return "undefined".to_string();
-    }
-    if x == 0.0 {
-        return "0".to_string();
-    }
-    let mag = x.abs().log10().floor() as i32;
-    if !(-4..=6).contains(&mag) {
-        return format!("{:.*e}", digits.saturating_sub(1), x);
-    }
-    let decimals = (digits as i32 - 1 - mag).max(0) as usize;
-    format!("{x:.decimals$}")
+/// Writes `text` to `out`, the command's standard output.
+pub fn write_stdout(out: &mut dyn Write, text: &str) -> Result<(), CliError> {
+    out.write_all(text.as_bytes())
+        .map_err(|source| CliError::Io {
+            path: "stdout".to_string(),
+            source,
+        })
 }

@@ -4,8 +4,9 @@
 //! Both modes lock the object's translation (the paper turns the object about
 //! its fixed COM; the examples' forces do not balance, see the report).
 
-use rapier_softfinger::rapier::math::{Pose, Real, Vector};
-use rapier_softfinger::scene::{SceneOptions, SceneWorld, build_world};
+use crate::scene_world::{SceneOptions, SceneWorld, build_world};
+use crate::units::real;
+use rapier_softfinger::rapier::math::{Pose, Vector};
 use softgrasp_model::{Grasp, InputError, Scene};
 
 /// Largest rotation between two quasi-static samples \[deg\]: the rolling law
@@ -19,11 +20,6 @@ pub const MAX_SWEEP_DEG: f64 = 180.0;
 
 /// The largest |ω₀| of a release \[rad/s\] (as for `atlas --omega0`).
 pub const MAX_OMEGA0: f64 = 100.0;
-
-#[allow(clippy::unnecessary_cast)]
-fn real(x: f64) -> Real {
-    x as Real
-}
 
 /// One row of a quasi-static sweep.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -183,25 +179,9 @@ pub struct ReleaseRun {
     pub series: Vec<ReleaseSample>,
 }
 
-/// Releases the object at θ = 0 with angular velocity `omega0` \[rad/s\],
-/// translation locked, for `duration` \[s\] in steps of `dt` \[s\].
-pub fn release(
-    scene: &Scene,
-    omega0: f64,
-    duration: f64,
-    dt: f64,
-) -> Result<ReleaseRun, InputError> {
-    release_with(scene, omega0, duration, &SceneOptions::default().dt(dt))
-}
-
-/// [`release`] in the world built from `options`, whose `dt` is the step.
-pub fn release_with(
-    scene: &Scene,
-    omega0: f64,
-    duration: f64,
-    options: &SceneOptions,
-) -> Result<ReleaseRun, InputError> {
-    let dt = options.dt;
+/// The steps of a release of `duration` \[s\] at `dt` \[s\], once `dt`,
+/// `omega0` \[rad/s\] and `duration` are within their bounds.
+fn release_steps(omega0: f64, duration: f64, dt: f64) -> Result<usize, InputError> {
     check_dt(dt)?;
     if !(omega0.is_finite() && omega0.abs() <= MAX_OMEGA0) {
         return Err(InputError::new(
@@ -225,6 +205,29 @@ pub fn release_with(
             format!("asks for {steps} steps; at most 10000000 are allowed (raise --dt)"),
         ));
     }
+    Ok(steps)
+}
+
+/// Releases the object at θ = 0 with angular velocity `omega0` \[rad/s\],
+/// translation locked, for `duration` \[s\] in steps of `dt` \[s\].
+pub fn release(
+    scene: &Scene,
+    omega0: f64,
+    duration: f64,
+    dt: f64,
+) -> Result<ReleaseRun, InputError> {
+    release_with(scene, omega0, duration, &SceneOptions::default().dt(dt))
+}
+
+/// [`release`] in the world built from `options`, whose `dt` is the step.
+pub fn release_with(
+    scene: &Scene,
+    omega0: f64,
+    duration: f64,
+    options: &SceneOptions,
+) -> Result<ReleaseRun, InputError> {
+    let dt = options.dt;
+    let steps = release_steps(omega0, duration, dt)?;
     let grasp = scene.grasp();
     let mut sim =
         build_world(scene, options).map_err(|e| InputError::new("scene", "", e.to_string()))?;
@@ -296,7 +299,7 @@ pub fn release_with(
 /// The sweep as CSV: `theta_deg,torque_sim,M_model,error` (deg, N·mm).
 #[must_use]
 pub fn sweep_csv(points: &[SweepPoint]) -> String {
-    use crate::output::cell;
+    use crate::number::cell;
     let mut out = String::from("theta_deg,torque_sim,M_model,error\n");
     for p in points {
         out.push_str(&format!(
@@ -313,7 +316,7 @@ pub fn sweep_csv(points: &[SweepPoint]) -> String {
 /// The sweep as JSON.
 #[must_use]
 pub fn sweep_json(name: &str, dt: f64, points: &[SweepPoint]) -> serde_json::Value {
-    use crate::output::json;
+    use crate::number::json;
     serde_json::json!({
         "scene": name,
         "dt_s": dt,
@@ -330,7 +333,7 @@ pub fn sweep_json(name: &str, dt: f64, points: &[SweepPoint]) -> serde_json::Val
 /// The release summary as JSON.
 #[must_use]
 pub fn release_json(name: &str, omega0: f64, dt: f64, run: &ReleaseRun) -> serde_json::Value {
-    use crate::output::json;
+    use crate::number::json;
     serde_json::json!({
         "scene": name,
         "omega0_rad_per_s": omega0,
@@ -351,7 +354,7 @@ pub fn release_json(name: &str, omega0: f64, dt: f64, run: &ReleaseRun) -> serde
 /// (s, deg, rad/s, N·mm, N·mm).
 #[must_use]
 pub fn series_csv(run: &ReleaseRun) -> String {
-    use crate::output::cell;
+    use crate::number::cell;
     let mut out = String::from("t,theta_deg,omega,torque_sim,M_model\n");
     for s in &run.series {
         out.push_str(&format!(

@@ -7,7 +7,7 @@
 //! inside the object, or the shear law singular at the fingertip's base) is
 //! an empty cell in CSV and `null` in JSON.
 
-use crate::output::{cell, json};
+use crate::number::{cell, json};
 use softgrasp_model::{Grasp, Regime, hard};
 use std::fmt::Write as _;
 

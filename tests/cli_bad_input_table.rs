@@ -7,11 +7,17 @@
 //! `SOFTGRASP_PRINT_TABLE=1 cargo test --test cli_bad_input_table -- --nocapture`
 //! prints the rows as markdown, with the messages the binary gives.
 
+mod support;
+
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Output;
+use support::{scratch_dir, scratch_file, softgrasp_in};
 
 /// Example 1 on one line: each scene row edits one thing in it.
 const EX1: &str = r#"{"name": "example-1", "finger": {"radius": 10.0, "k_r": 0.377, "k_phi": 0.166}, "object": {"mass": 0.3, "height": 120.0, "width": 100.0}, "contacts": [{"l": 50.0, "h": 50.0, "phi0_deg": 90.0, "delta_r0": 2.0, "delta_phi0_deg": 10.0}, {"l": -50.0, "h": 50.0, "phi0_deg": 90.0, "delta_r0": 2.0, "delta_phi0_deg": -10.0}]}"#;
+
+/// Example 1 as shipped, over several lines: an error's line is counted.
+const EX1_FILE: &str = include_str!("../crates/softgrasp-model/scenes/ex1.json");
 
 /// Example 1 with its rectangle as a polygon.
 const BOX: &str = r#""polygon": [[50, -60], [50, 60], [-50, 60], [-50, -60]]"#;
@@ -93,8 +99,8 @@ fn fit_file(
 ) -> Row {
     Row {
         case,
-        example: format!("fit --data with `{}`", csv.replace('\n', "⏎")),
-        args: vec!["fit", "--data", "{FILE}"],
+        example: format!("fit --radius 10 --data with `{}`", csv.replace('\n', "⏎")),
+        args: vec!["fit", "--data", "{FILE}", "--radius", "10"],
         file: Some(csv.as_bytes().to_vec()),
         field,
         message,
@@ -109,6 +115,10 @@ fn rows() -> Vec<Row> {
     let e0 = |from: &str, to: &str| {
         assert_eq!(c0.matches(from).count(), 1, "{from}");
         ex1(c0, &c0.replacen(from, to, 1))
+    };
+    let e1 = |from: &str, to: &str| {
+        assert_eq!(c1.matches(from).count(), 1, "{from}");
+        ex1(c1, &c1.replacen(from, to, 1))
     };
     let poly = |p: &str| ex1_object(&format!(r#""polygon": {p}"#));
     vec![
@@ -131,8 +141,8 @@ fn rows() -> Vec<Row> {
             "an empty file",
             "(empty)",
             String::new(),
-            "scene",
-            "error: scene: not valid JSON (line 1, column 0): EOF while parsing a value",
+            "--scene",
+            "error: --scene = {FILE}: is empty; a scene file is a JSON object (softgrasp template prints one to edit)",
         ),
         scene(
             "wrong type: string for a number",
@@ -171,7 +181,7 @@ fn rows() -> Vec<Row> {
             r#""friction": 0.5"#,
             e0(r#""l": 50.0"#, r#""friction": 0.5, "l": 50.0"#),
             "contacts[0].friction",
-            "error: contacts[0].friction: unknown field `friction`, expected one of `l`, `h`, `phi0_deg`, `delta_r0`, `delta_phi0_deg`, `face_deg`, `finger`, `mu` (line 1, column 162)",
+            "error: contacts[0].friction: unknown field `friction`, expected one of `l`, `h`, `phi0_deg`, `delta_r0`, `delta_phi0_deg`, `face_deg`, `face`, `finger`, `mu` (line 1, column 162)",
         ),
         scene(
             "unknown field whose name holds a newline",
@@ -625,13 +635,13 @@ fn rows() -> Vec<Row> {
             "an unknown option",
             &["check", "--preset", "ex1", "--frobnicate"],
             "--frobnicate",
-            "error: unexpected argument '--frobnicate' found",
+            "error: unexpected argument '--frobnicate' (did you mean '--format'?); see 'softgrasp check --help'",
         ),
         cli(
             "an unknown subcommand",
             &["frobnicate"],
             "frobnicate",
-            "error: unrecognized subcommand 'frobnicate'",
+            "error: unrecognized subcommand 'frobnicate'; see 'softgrasp --help'",
         ),
         cli(
             "an unknown --format",
@@ -1034,7 +1044,7 @@ fn rows() -> Vec<Row> {
         ),
         cli(
             "fit data file missing",
-            &["fit", "--data", "/nonexistent/data.csv"],
+            &["fit", "--data", "/nonexistent/data.csv", "--radius", "10"],
             "--data",
             "error: --data = /nonexistent/data.csv: cannot be read: No such file or directory (os error 2)",
         ),
@@ -1100,10 +1110,10 @@ fn rows() -> Vec<Row> {
         ),
         // --- plot.
         cli(
-            "plot --out not .svg",
-            &["plot", "--preset", "ex1", "--out", "fig.png"],
+            "plot --out neither .svg nor .png",
+            &["plot", "--preset", "ex1", "--out", "fig.pdf"],
             "--out",
-            "error: --out = fig.png: must end in .svg (figures are SVG only: PNG would need a font rasteriser)",
+            "error: --out = fig.pdf: must end in .svg or .png",
         ),
         cli(
             "plot --dt 0",
@@ -1157,14 +1167,14 @@ fn rows() -> Vec<Row> {
             "plot without --out",
             &["plot", "--preset", "ex1"],
             "--out",
-            "error: the following required arguments were not provided: --out <FILE.svg>",
+            "error: the following required arguments were not provided: --out <FILE>",
         ),
         // --- atlas.
         cli(
-            "atlas --out not .svg",
-            &["atlas", "--out", "atlas.png"],
+            "atlas --out neither .svg nor .png",
+            &["atlas", "--out", "atlas.pdf"],
             "--out",
-            "error: --out = atlas.png: must end in .svg (figures are SVG only: PNG would need a font rasteriser)",
+            "error: --out = atlas.pdf: must end in .svg or .png",
         ),
         cli(
             "atlas --dt 0",
@@ -1393,15 +1403,152 @@ fn rows() -> Vec<Row> {
             "--runs",
             "error: invalid value '2.5' for '--runs <N>': invalid digit found in string",
         ),
+        Row {
+            case: "phi0 above 180 at the second contact, caught by sweep",
+            example: r#""phi0_deg": 190 at contact 2; softgrasp sweep --scene FILE --theta-deg 0:1:1"#
+                .to_string(),
+            args: vec!["sweep", "--scene", "{FILE}", "--theta-deg", "0:1:1"],
+            file: Some(e1(r#""phi0_deg": 90.0"#, r#""phi0_deg": 190"#).into_bytes()),
+            field: "contacts[1].phi0_deg",
+            message: "error: contacts[1].phi0_deg = 190: must be in (0, 180)",
+        },
+        cli(
+            "a theta step fine enough for 10^8 rows",
+            &["sweep", "--preset", "ex1", "--theta-deg", "0:100000:0.001"],
+            "--theta-deg",
+            "error: --theta-deg = 0:100000:0.001: asks for 100000001 rows; at most 100000 are allowed",
+        ),
+        cli(
+            "an empty --theta-deg",
+            &["sweep", "--preset", "ex1", "--theta-deg", ""],
+            "--theta-deg",
+            "error: --theta-deg: must be START:STOP:STEP in degrees, e.g. -2:2:0.1",
+        ),
+        scene(
+            "wrong type in the shipped, multi-line ex1.json: the line is counted",
+            r#""mass": "heavy" in scenes/ex1.json"#,
+            EX1_FILE.replacen(r#""mass": 0.3"#, r#""mass": "heavy""#, 1),
+            "object.mass",
+            r#"error: object.mass: invalid type: string "heavy", expected f64 (line 4, column 28)"#,
+        ),
+        scene(
+            "unknown object field",
+            r#""colour": 1"#,
+            ex1(r#""mass": 0.3"#, r#""mass": 0.3, "colour": 1"#),
+            "object.colour",
+            "error: object.colour: unknown field `colour`, expected one of `mass`, `height`, `width`, `polygon`, `inertia` (line 1, column 112)",
+        ),
+        cli(
+            "sweep --format unknown",
+            &["sweep", "--preset", "ex1", "--theta-deg", "0:1:1", "--format", "xml"],
+            "--format",
+            "error: invalid value 'xml' for '--format <FORMAT>' [possible values: csv, json]",
+        ),
+        fit_file(
+            "fit data cell not a number, after a good line",
+            "delta_r,phi_deg,delta_phi_deg,F_r,F_phi\n1,90,5,1.2,0.3\n1,90,abc,1.2,0.3\n",
+            "--data line 3",
+            "error: --data line 3, column delta_phi_deg = abc: must be a finite number",
+        ),
+        fit_file(
+            "fit data phi outside (0, 180)",
+            "delta_r,phi_deg,delta_phi_deg,F_r,F_phi\n1,190,5,1.2,0.3\n",
+            "data[0].phi",
+            "error: data[0].phi = 190: must be in (0, 180) deg (--data line 2)",
+        ),
+        Row {
+            case: "fit without --radius or --scene",
+            example: "softgrasp fit --data ok.csv".into(),
+            args: vec!["fit", "--data", "{FILE}"],
+            file: Some(format!("{FIT_HEADER}\n1,90,5,1.2,0.3\n2,80,-8,4.7,-1\n").into_bytes()),
+            field: "--radius",
+            message: "error: --radius: missing: give the fingertip radius r [mm] with --radius MM, or --scene FILE to take it from a scene",
+        },
+        fit_file(
+            "fit data with one sample, fewer than the two coefficients",
+            "delta_r,phi_deg,delta_phi_deg,F_r,F_phi\n1,90,5,1.2,0.3\n",
+            "data",
+            "error: data = 1 sample: needs at least 2 samples (k_r and k_phi): one sample fits any coefficient exactly and leaves no residual to judge it by",
+        ),
+        // --- balance.
+        cli(
+            "balance: a contact would have to pull",
+            &["balance", "--preset", "ex1", "--g", "20", "--gravity-deg", "0", "--out", "b.json"],
+            "contacts[1].delta_r0",
+            "error: contacts[1].delta_r0: no balanced preload: contact 2 would have to pull, F_r = -1.2624782783865918 N <= 0, so it loses contact (delta_r <= 0)",
+        ),
+        cli(
+            "balance: a shear beyond 180 deg",
+            &["balance", "--preset", "ex1", "--g", "1000", "--out", "b.json"],
+            "contacts[0].delta_phi0_deg",
+            "error: contacts[0].delta_phi0_deg: no balanced preload: contact 1 would need F_phi = -149.99999999999997 N, a shear delta_phi = -487.95180722891564 deg beyond +-180",
+        ),
+        Row {
+            case: "balance: friction exceeded at a contact that gives mu",
+            example: r#""mu": 0.1 at contact 1; softgrasp balance --scene FILE --out b.json"#.into(),
+            args: vec!["balance", "--scene", "{FILE}", "--out", "b.json"],
+            file: Some(e0(r#""delta_r0": 2.0"#, r#""delta_r0": 2.0, "mu": 0.1"#).into_bytes()),
+            field: "contacts[0].mu",
+            message: "error: contacts[0].mu = 0.1: no balanced preload within friction: contact 1 would need |F_phi| = 1.4709975000000004 N against mu F_r = 0.47375217216134086 N",
+        },
+        Row {
+            case: "balance: one contact",
+            example: "a scene with one contact; softgrasp balance --scene FILE --out b.json".into(),
+            args: vec!["balance", "--scene", "{FILE}", "--out", "b.json"],
+            file: Some(ex1(&format!(", {{{c1}}}"), "").into_bytes()),
+            field: "contacts",
+            message: "error: contacts = 1 contact: balance needs at least two contacts: one contact's forces have no moment-free way to carry a weight and its own grip",
+        },
+        cli(
+            "balance --g negative",
+            &["balance", "--preset", "ex1", "--g", "-1", "--out", "b.json"],
+            "--g",
+            "error: --g = -1: must be a finite number >= 0 m/s^2",
+        ),
+        cli(
+            "balance --gravity-deg not finite",
+            &["balance", "--preset", "ex1", "--gravity-deg", "inf", "--out", "b.json"],
+            "--gravity-deg",
+            "error: --gravity-deg = inf: must be a finite number of degrees",
+        ),
+        cli(
+            "balance without --out",
+            &["balance", "--preset", "ex1"],
+            "--out",
+            "error: the following required arguments were not provided: --out <FILE>",
+        ),
+        // --- misspellings keep clap's tip and point to the help.
+        cli(
+            "a misspelt flag",
+            &["check", "--scen", "x.json"],
+            "--scen",
+            "error: unexpected argument '--scen' (did you mean '--scene'?); see 'softgrasp check --help'",
+        ),
+        cli(
+            "a misspelt subcommand",
+            &["chek", "--preset", "ex1"],
+            "chek",
+            "error: unrecognized subcommand 'chek' (did you mean 'check'?); see 'softgrasp --help'",
+        ),
+        Row {
+            case: "fit --scene with fingertips of different radii",
+            example: r#"contact 2 with "finger": {"radius": 12, ...}; softgrasp fit --data d.csv --scene FILE"#.into(),
+            args: vec!["fit", "--data", "d.csv", "--scene", "{FILE}"],
+            file: Some(
+                e1(
+                    r#""delta_r0": 2.0"#,
+                    r#""delta_r0": 2.0, "finger": {"radius": 12.0, "k_r": 0.377, "k_phi": 0.166}"#,
+                )
+                .into_bytes(),
+            ),
+            field: "--scene",
+            message: "error: --scene = {FILE}: has fingertips of different radii; give the measured one with --radius MM",
+        },
     ]
 }
 
 fn scratch(index: usize, bytes: &[u8]) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli_bad_input_table");
-    std::fs::create_dir_all(&dir).expect("scratch dir");
-    let p = dir.join(format!("row{index:03}.in"));
-    std::fs::write(&p, bytes).expect("scratch file");
-    p
+    scratch_file("cli_bad_input_table", &format!("row{index:03}.in"), bytes)
 }
 
 fn run(row: &Row, index: usize) -> (Output, String) {
@@ -1415,11 +1562,7 @@ fn run(row: &Row, index: usize) -> (Output, String) {
         .iter()
         .map(|a| a.replace("{FILE}", &file))
         .collect();
-    let out = Command::new(env!("CARGO_BIN_EXE_softgrasp"))
-        .args(&args)
-        .current_dir(env!("CARGO_TARGET_TMPDIR"))
-        .output()
-        .expect("the binary runs");
+    let out = softgrasp_in(&scratch_dir(""), &args);
     (out, file)
 }
 

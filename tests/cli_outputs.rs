@@ -2,24 +2,10 @@
 //! the sweep table's header and units, no non-finite number anywhere, the
 //! paper's report, and the Appendix B fit.
 
+mod support;
+
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn softgrasp(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_softgrasp"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn stdout(out: &Output) -> String {
-    assert!(
-        out.status.success(),
-        "stderr: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout.clone()).expect("utf-8")
-}
+use support::{softgrasp, success_stdout as stdout};
 
 #[test]
 fn sweep_csv_has_the_public_header_and_one_row_per_theta() {
@@ -36,7 +22,7 @@ fn sweep_csv_has_the_public_header_and_one_row_per_theta() {
         "theta_deg,M,M_r,M_phi,M_h,valid,delta_r1,delta_phi1_deg,phi1_deg,F_r1,F_phi1,delta_r2,delta_phi2_deg,phi2_deg,F_r2,F_phi2"
     );
     assert_eq!(lines.len(), 1 + 9);
-    // The row at θ = 0.5 deg carries the NOTES section 5 value M = -291.873 N·mm.
+    // The row at θ = 0.5 deg carries the model crate docs' reference value M = -291.873 N·mm.
     let row: Vec<&str> = lines[6].split(',').collect();
     assert_eq!(row[0], "0.5");
     let m: f64 = row[1].parse().unwrap();
@@ -141,6 +127,8 @@ fn fit_recovers_the_coefficients_of_noise_free_data() {
         "fit",
         "--data",
         p.to_str().unwrap(),
+        "--radius",
+        "10",
         "--format",
         "json",
     ]));
@@ -152,7 +140,7 @@ fn fit_recovers_the_coefficients_of_noise_free_data() {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["paper", "sweep", "check", "fit"] {
+    for sub in ["paper", "sweep", "check", "fit", "balance", "template"] {
         let out = softgrasp(&[sub, "--help"]);
         assert!(out.status.success());
         assert!(String::from_utf8_lossy(&out.stdout).contains("Usage"));

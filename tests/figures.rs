@@ -2,29 +2,13 @@
 //! demo gripper) is well-formed SVG that holds its curves: the number of
 //! series, their legend texts and the axis ranges, not merely that a file exists.
 
+mod support;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn softgrasp(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_softgrasp"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn ok(out: &Output) -> String {
-    assert!(
-        out.status.success(),
-        "stderr: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout.clone()).expect("utf-8")
-}
+use support::{scratch_dir, softgrasp, success_stdout as ok};
 
 fn tmp(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("figures");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    scratch_dir("figures").join(name)
 }
 
 /// What a chart holds: its long polylines (the curves) by stroke colour,
@@ -175,7 +159,8 @@ fn moments_of_example_3_scale_m_phi_by_100_and_forces_hold_four_curves() {
     ]));
     let s = parse(&f);
     assert_eq!(s.curves.len(), 4, "F_r1, F_r2, F_phi1, F_phi2");
-    assert_eq!(s.distinct_curve_colours(), 4);
+    // One colour per contact; F_r solid and F_phi dashed.
+    assert_eq!(s.distinct_curve_colours(), 2);
     for label in [
         "F_r1 (13)",
         "F_r2 (13)",
@@ -313,7 +298,7 @@ fn gripper_demo_plots_theta_of_both_fingertips_and_writes_frames() {
 #[test]
 fn bad_figure_arguments_exit_2_with_one_line_naming_the_field() {
     for (args, field) in [
-        (vec!["plot", "--preset", "ex1", "--out", "x.png"], "--out"),
+        (vec!["plot", "--preset", "ex1", "--out", "x.pdf"], "--out"),
         (
             vec!["plot", "--preset", "ex9", "--out", "x.svg"],
             "--preset",

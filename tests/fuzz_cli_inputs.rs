@@ -10,7 +10,7 @@ mod fuzz_support;
 
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRunner};
-use softgrasp::cli::read_samples_with_lines;
+use softgrasp::fit_data::read_samples_with_lines;
 use softgrasp::theta::{MAX_ROWS, ThetaRange};
 
 fn cases() -> u32 {

@@ -4,23 +4,11 @@
 //! range end (one contact lost) it equals the model's moment of the remaining
 //! finger alone.
 
-use rapier_softfinger::rapier::math::Real;
+mod support;
+
 use softgrasp::simulate::{SweepPoint, quasi_static_sweep};
 use softgrasp_model::{Grasp, Regime, Scene};
-
-/// f32 or f64 engine.
-fn engine_is_f64() -> bool {
-    std::mem::size_of::<Real>() == 8
-}
-
-/// Machine epsilon of the engine's `Real` (one ulp at 1).
-fn real_epsilon() -> f64 {
-    if engine_is_f64() {
-        f64::EPSILON
-    } else {
-        f64::from(f32::EPSILON)
-    }
-}
+use support::{engine_is_f64, real_epsilon};
 
 /// Step of the quasi-static measurement [s]. Each measurement holds the object
 /// at rest and steps once, so dt only scales Δω and cancels in I Δω / dt.

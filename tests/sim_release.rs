@@ -3,14 +3,11 @@
 //! applies follows M(θ(t)) of the closed form, the period is the model's, and
 //! the energy does not drift.
 
-use rapier_softfinger::rapier::math::Real;
+mod support;
+
 use softgrasp::simulate::{ReleaseRun, release};
 use softgrasp_model::Scene;
-
-/// f32 or f64 engine.
-fn engine_is_f64() -> bool {
-    std::mem::size_of::<Real>() == 8
-}
+use support::{engine_is_f64, unit_roundoff};
 
 /// Step [s]: ω dt ≈ 234 rad/s · 1e-4 s ≈ 0.025 for ex1 (ex3: 255 rad/s).
 const DT: f64 = 1e-4;
@@ -19,15 +16,6 @@ const DT: f64 = 1e-4;
 const OMEGA0: f64 = 2.0;
 /// Periods simulated.
 const PERIODS: f64 = 20.0;
-
-/// Unit roundoff of the engine's `Real`.
-fn unit_roundoff() -> f64 {
-    if engine_is_f64() {
-        f64::EPSILON / 2.0
-    } else {
-        f64::from(f32::EPSILON) / 2.0
-    }
-}
 
 /// The bounds: period within 0.5 % of the model's, energy drift
 /// under 1 %.

@@ -3,35 +3,14 @@
 //! simulation of the grasp does: restoring grasps oscillate and stay bounded,
 //! grasps that fail (5) or (9) run away from θ = 0.
 
-use rapier_softfinger::rapier::math::{Real, Vector};
+mod support;
+
+use rapier_softfinger::rapier::math::Vector;
 use rapier_softfinger::rapier::prelude::*;
 use softgrasp::simulate::{ReleaseRun, release};
 use softgrasp_model::hard::{self, HardContact};
 use softgrasp_model::{Grasp, Scene, Vec2, stability};
-
-/// f32 or f64 engine.
-fn engine_is_f64() -> bool {
-    std::mem::size_of::<Real>() == 8
-}
-
-/// Machine epsilon of the engine's `Real` (one ulp at 1).
-fn real_epsilon() -> f64 {
-    if engine_is_f64() {
-        f64::EPSILON
-    } else {
-        f64::from(f32::EPSILON)
-    }
-}
-
-#[allow(clippy::useless_conversion)]
-fn to_f64(x: Real) -> f64 {
-    x.into()
-}
-
-#[allow(clippy::unnecessary_cast)]
-fn real(x: f64) -> Real {
-    x as Real
-}
+use support::{real, real_epsilon, to_f64};
 
 /// Step [s]: ω dt ≤ 0.026 for the soft presets, ≤ 3.6e-3 for the hard grasps
 /// (the unstable soft grasp has its own, [`DT_UNSTABLE`]).

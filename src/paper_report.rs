@@ -1,17 +1,13 @@
-//! `softgrasp paper`: the paper's three examples reproduced, and a report
-//! that sets each claim of its section IV (and the printed β and L) beside
-//! what its equations give.
+//! The report of `softgrasp paper`: each claim of the paper's section IV
+//! (and the printed β and L) set beside what its equations give.
 
-use crate::cli::{CliError, write_file};
 use crate::describe::{self, deg};
-use crate::output::sig;
+use crate::number::sig;
 use crate::sweep;
 use softgrasp_model::stability::{self, interior_samples};
 use softgrasp_model::{Grasp, InputError, Scene, SceneFile, hard};
 use std::f64::consts::PI;
 use std::fmt::Write as _;
-use std::io::Write;
-use std::path::Path;
 
 /// How a claim of the paper compares with its equations.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -376,6 +372,32 @@ fn range_claim(scene: &Scene, ex: &str) -> Claim {
     )
 }
 
+/// Where (51) holds at each contact over the valid range, in words.
+fn where_51_holds(g: &Grasp) -> Vec<String> {
+    let r = g.valid_range();
+    g.contacts()
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let holds: Vec<f64> = interior_samples(&r, stability::SAMPLES)
+                .into_iter()
+                .filter(|&t| c.theorem2_lhs(&c.state(t)).is_some_and(|v| v > 0.0))
+                .collect();
+            match (holds.first(), holds.last()) {
+                (Some(a), Some(b)) => format!(
+                    "(51) holds at contact {} for theta in [{}, {}] deg ({} of {} samples)",
+                    i + 1,
+                    deg(*a),
+                    deg(*b),
+                    holds.len(),
+                    stability::SAMPLES
+                ),
+                _ => format!("(51) holds at contact {} nowhere in the range", i + 1),
+            }
+        })
+        .collect()
+}
+
 /// The claims of example 3 that need more than the common checks.
 fn example3_extra(scene: &Scene) -> Result<Vec<Claim>, InputError> {
     let g = scene.grasp();
@@ -396,28 +418,7 @@ fn example3_extra(scene: &Scene) -> Result<Vec<Claim>, InputError> {
         .map(|v| v.word())
         .collect();
     let beta1 = c1.beta().to_degrees();
-    let where_51: Vec<String> = g
-        .contacts()
-        .iter()
-        .enumerate()
-        .map(|(i, c)| {
-            let holds: Vec<f64> = interior_samples(&r, stability::SAMPLES)
-                .into_iter()
-                .filter(|&t| c.theorem2_lhs(&c.state(t)).is_some_and(|v| v > 0.0))
-                .collect();
-            match (holds.first(), holds.last()) {
-                (Some(a), Some(b)) => format!(
-                    "(51) holds at contact {} for theta in [{}, {}] deg ({} of {} samples)",
-                    i + 1,
-                    deg(*a),
-                    deg(*b),
-                    holds.len(),
-                    stability::SAMPLES
-                ),
-                _ => format!("(51) holds at contact {} nowhere in the range", i + 1),
-            }
-        })
-        .collect();
+    let where_51 = where_51_holds(g);
     let any_51 = where_51
         .iter()
         .any(|w| !w.ends_with("nowhere in the range"));
@@ -473,6 +474,18 @@ pub fn claims(
     ex2: &Scene,
     ex3: &Scene,
 ) -> Result<Vec<(String, Vec<Claim>)>, InputError> {
+    let c1 = example1_claims(ex1);
+    let c2 = example2_claims(ex2);
+    let c3 = example3_claims(ex3)?;
+    Ok(vec![
+        ("Example 1 (upper contacts)".into(), c1),
+        ("Example 2 (lower contacts)".into(), c2),
+        ("Example 3 (slender object)".into(), c3),
+    ])
+}
+
+/// The claims about example 1 (contacts above the COM).
+fn example1_claims(ex1: &Scene) -> Vec<Claim> {
     let mut c1 = beta_l_claims(ex1, 41.0, 76.5, "ex 1");
     c1.push(theorem2_claim(
         ex1,
@@ -504,7 +517,11 @@ pub fn claims(
     ));
     c1.push(range_claim(ex1, "ex 1"));
     c1.push(balance_claim(ex1, "ex 1"));
+    c1
+}
 
+/// The claims about example 2 (contacts below the COM).
+fn example2_claims(ex2: &Scene) -> Vec<Claim> {
     let mut c2 = vec![claim(
         "ex 2, section IV",
         "example 1 with the contacts 50 mm below the COM (beta, L not printed)",
@@ -541,7 +558,11 @@ pub fn claims(
     ));
     c2.push(range_claim(ex2, "ex 2"));
     c2.push(balance_claim(ex2, "ex 2"));
+    c2
+}
 
+/// The claims about example 3 (the slender object).
+fn example3_claims(ex3: &Scene) -> Result<Vec<Claim>, InputError> {
     let mut c3 = beta_l_claims(ex3, 77.0, 81.2, "ex 3");
     c3.push(theorem2_claim(
         ex3,
@@ -567,11 +588,7 @@ pub fn claims(
     c3.extend(example3_extra(ex3)?);
     c3.push(range_claim(ex3, "ex 3"));
     c3.push(balance_claim(ex3, "ex 3"));
-    Ok(vec![
-        ("Example 1 (upper contacts)".into(), c1),
-        ("Example 2 (lower contacts)".into(), c2),
-        ("Example 3 (slender object)".into(), c3),
-    ])
+    Ok(c3)
 }
 
 /// The printed formulas this project found wrong, and how each was checked.
@@ -620,103 +637,116 @@ pub fn report_markdown(scenes: &[Scene; 3]) -> Result<String, InputError> {
         }
     );
     for ((title, cl), scene) in all.iter().zip(scenes) {
-        let g = scene.grasp();
-        let _ = writeln!(o, "## {title}\n");
-        let _ = writeln!(
-            o,
-            "Scene `{}`; sweep table: [`{}_sweep.csv`]({}_sweep.csv).\n",
-            scene.name, scene.name, scene.name
-        );
-        let _ = writeln!(o, "| quantity | value |\n|---|---|");
-        for (i, c) in g.contacts().iter().enumerate() {
-            let _ = writeln!(
-                o,
-                "| beta_{}, L_{} | {} deg, {} mm |",
-                i + 1,
-                i + 1,
-                sig(c.beta().to_degrees(), 6),
-                sig(c.big_l(), 6)
-            );
-        }
-        let r = g.valid_range();
-        let _ = writeln!(
-            o,
-            "| valid range | {} .. {} |",
-            describe::range_end(&r.lo),
-            describe::range_end(&r.hi)
-        );
-        if let Some(k) = g.stiffness() {
-            let _ = writeln!(o, "| K = -dM/dtheta(0) | {} N*mm/rad |", sig(k, 6));
-        }
-        if let Some(t) = g.small_oscillation_period(scene.inertia) {
-            let _ = writeln!(
-                o,
-                "| small-oscillation period (I = {} kg*mm^2) | {} ms |",
-                sig(scene.inertia, 5),
-                sig(t * 1e3, 5)
-            );
-        }
-        let rep = describe::report_of(scene);
-        let _ = writeln!(
-            o,
-            "| moment stability (5) over the range | {} |",
-            rep.moment_stability.word()
-        );
-        let _ = writeln!(
-            o,
-            "| Theorem 2 applies | {} |",
-            if rep.theorem2_applies { "yes" } else { "no" }
-        );
-        let _ = writeln!(
-            o,
-            "| Theorem 1 (hard finger) | {}: sum p.f = {} N*mm |",
-            rep.theorem1.word(),
-            sig(rep.theorem1.evidence().sum_p_dot_f, 5)
-        );
-        let _ = writeln!(
-            o,
-            "\n| where | the paper says | the equations give | verdict |\n|---|---|---|---|"
-        );
-        for c in cl {
-            let _ = writeln!(
-                o,
-                "| {} | {} | {} | {} |",
-                c.source,
-                c.paper,
-                c.equations,
-                c.agreement.word()
-            );
-        }
-        let _ = writeln!(o, "\nSample values (N*mm; F in N):\n");
-        let _ = writeln!(
-            o,
-            "| theta [deg] | M | M_r | M_phi | M_h | F_r1 | F_phi1 | F_r2 | F_phi2 |\n|---|---|---|---|---|---|---|---|---|"
-        );
-        let span = r.hi.theta.min(-r.lo.theta).to_degrees();
-        let picks = [-0.9 * span, -0.5 * span, 0.0, 0.5 * span, 0.9 * span];
-        for row in sweep::rows(g, &picks.map(|x| (x * 100.0).round() / 100.0)) {
-            let f = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.3}"));
-            let _ = writeln!(
-                o,
-                "| {:.2} | {} | {} | {} | {:.3} | {} | {} | {} | {} |",
-                row.theta_deg,
-                f(row.m),
-                f(row.m_r),
-                f(row.m_phi),
-                row.m_h,
-                f(row.contacts[0].f_r),
-                f(row.contacts[0].f_phi),
-                f(row.contacts[1].f_r),
-                f(row.contacts[1].f_phi)
-            );
-        }
-        let _ = writeln!(o);
+        example_section(&mut o, title, cl, scene);
     }
     let _ = writeln!(
         o,
         "## Printed formulas that differ from the model\n\n{FORMULA_NOTES}"
     );
     Ok(o)
+}
+
+/// One example's section: its derived quantities and verdicts, its claims
+/// beside the equations, and sample values.
+fn example_section(o: &mut String, title: &str, cl: &[Claim], scene: &Scene) {
+    let g = scene.grasp();
+    let _ = writeln!(o, "## {title}\n");
+    let _ = writeln!(
+        o,
+        "Scene `{}`; sweep table: [`{}_sweep.csv`]({}_sweep.csv).\n",
+        scene.name, scene.name, scene.name
+    );
+    let _ = writeln!(o, "| quantity | value |\n|---|---|");
+    for (i, c) in g.contacts().iter().enumerate() {
+        let _ = writeln!(
+            o,
+            "| beta_{}, L_{} | {} deg, {} mm |",
+            i + 1,
+            i + 1,
+            sig(c.beta().to_degrees(), 6),
+            sig(c.big_l(), 6)
+        );
+    }
+    let r = g.valid_range();
+    let _ = writeln!(
+        o,
+        "| valid range | {} .. {} |",
+        describe::range_end(&r.lo),
+        describe::range_end(&r.hi)
+    );
+    if let Some(k) = g.stiffness() {
+        let _ = writeln!(o, "| K = -dM/dtheta(0) | {} N*mm/rad |", sig(k, 6));
+    }
+    if let Some(t) = g.small_oscillation_period(scene.inertia) {
+        let _ = writeln!(
+            o,
+            "| small-oscillation period (I = {} kg*mm^2) | {} ms |",
+            sig(scene.inertia, 5),
+            sig(t * 1e3, 5)
+        );
+    }
+    let rep = describe::report_of(scene);
+    let _ = writeln!(
+        o,
+        "| moment stability (5) over the range | {} |",
+        rep.moment_stability.word()
+    );
+    let _ = writeln!(
+        o,
+        "| Theorem 2 applies | {} |",
+        if rep.theorem2_applies { "yes" } else { "no" }
+    );
+    let _ = writeln!(
+        o,
+        "| Theorem 1 (hard finger) | {}: sum p.f = {} N*mm |",
+        rep.theorem1.word(),
+        sig(rep.theorem1.evidence().sum_p_dot_f, 5)
+    );
+    let _ = writeln!(
+        o,
+        "\n| where | the paper says | the equations give | verdict |\n|---|---|---|---|"
+    );
+    for c in cl {
+        let _ = writeln!(
+            o,
+            "| {} | {} | {} | {} |",
+            c.source,
+            c.paper,
+            c.equations,
+            c.agreement.word()
+        );
+    }
+    sample_values(o, scene);
+}
+
+/// M, its parts and the forces at five θ across the valid range.
+fn sample_values(o: &mut String, scene: &Scene) {
+    let g = scene.grasp();
+    let r = g.valid_range();
+    let _ = writeln!(o, "\nSample values (N*mm; F in N):\n");
+    let _ = writeln!(
+        o,
+        "| theta [deg] | M | M_r | M_phi | M_h | F_r1 | F_phi1 | F_r2 | F_phi2 |\n|---|---|---|---|---|---|---|---|---|"
+    );
+    let span = r.hi.theta.min(-r.lo.theta).to_degrees();
+    let picks = [-0.9 * span, -0.5 * span, 0.0, 0.5 * span, 0.9 * span];
+    for row in sweep::rows(g, &picks.map(|x| (x * 100.0).round() / 100.0)) {
+        let f = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |v| format!("{v:.3}"));
+        let _ = writeln!(
+            o,
+            "| {:.2} | {} | {} | {} | {:.3} | {} | {} | {} | {} |",
+            row.theta_deg,
+            f(row.m),
+            f(row.m_r),
+            f(row.m_phi),
+            row.m_h,
+            f(row.contacts[0].f_r),
+            f(row.contacts[0].f_phi),
+            f(row.contacts[1].f_r),
+            f(row.contacts[1].f_phi)
+        );
+    }
+    let _ = writeln!(o);
 }
 
 /// The sweep grid for a preset: the valid range widened to the next 0.05
@@ -730,31 +760,4 @@ pub fn paper_grid(grasp: &Grasp) -> Vec<f64> {
     (0..=n)
         .map(|k| ((lo + 0.01 * k as f64) * 1e6).round() / 1e6)
         .collect()
-}
-
-/// `softgrasp paper --out DIR`.
-pub fn run_paper(dir: &Path, out: &mut dyn Write) -> Result<(), CliError> {
-    let scenes = [
-        Scene::preset("ex1")?,
-        Scene::preset("ex2")?,
-        Scene::preset("ex3")?,
-    ];
-    let mut text = String::new();
-    for s in &scenes {
-        let rows = sweep::rows(s.grasp(), &paper_grid(s.grasp()));
-        let path = dir.join(format!("{}_sweep.csv", s.name));
-        write_file(&path, &sweep::to_csv(&rows, s.contacts.len()))?;
-        let _ = writeln!(text, "{}", describe::check_text(s));
-        let _ = writeln!(text, "wrote {}\n", path.display());
-    }
-    let mut report = report_markdown(&scenes)?;
-    report.push_str(&crate::plot::write_paper_figures(&scenes, dir)?);
-    let path = dir.join("report.md");
-    write_file(&path, &report)?;
-    let _ = writeln!(text, "wrote {}", path.display());
-    out.write_all(text.as_bytes())
-        .map_err(|source| CliError::Io {
-            path: "stdout".into(),
-            source,
-        })
 }

@@ -1,7 +1,7 @@
-//! The headless example scenes: the paper's examples in the simulator,
-//! printed as tables.
+//! The paper's examples in the simulator, printed as tables: a quasi-static
+//! sweep and a release of each (the `paper_example_N` examples print them).
 
-use crate::output::sig;
+use crate::number::sig;
 use crate::simulate::{quasi_static_sweep, release};
 use softgrasp_model::{InputError, Scene};
 use std::fmt::Write as _;
@@ -45,11 +45,19 @@ pub fn paper_example(preset: &str) -> Result<String, InputError> {
             p.error().unwrap_or(0.0)
         );
     }
+    release_table(&mut o, &scene)?;
+    Ok(o)
+}
+
+/// A release from θ = 0 for 20 small-oscillation periods: the simulated
+/// period beside the model's, the range, the torque error and the energy.
+fn release_table(o: &mut String, scene: &Scene) -> Result<(), InputError> {
+    let grasp = scene.grasp();
     let omega0 = 2.0;
     let period = grasp
         .small_oscillation_period(scene.inertia)
         .unwrap_or(0.03);
-    let run = release(&scene, omega0, 20.0 * period, 1e-4)?;
+    let run = release(scene, omega0, 20.0 * period, 1e-4)?;
     let _ = writeln!(
         o,
         "\nrelease from theta = 0 with omega0 = {omega0} rad/s for 20 small-oscillation periods (dt = 1e-4 s)"
@@ -87,5 +95,5 @@ pub fn paper_example(preset: &str) -> Result<String, InputError> {
     for (k, v) in rows {
         let _ = writeln!(o, "{k:<48} {v}");
     }
-    Ok(o)
+    Ok(())
 }
