@@ -45,9 +45,17 @@ pub fn scratch_dir(name: &str) -> PathBuf {
 }
 
 /// Writes `bytes` to the file `file` in [`scratch_dir`] `dir`.
+///
+/// Written beside under a name of this thread's own and renamed into place,
+/// so that tests running in parallel that write the same file never read it
+/// half written.
 pub fn scratch_file(dir: &str, file: &str, bytes: &[u8]) -> PathBuf {
     let p = scratch_dir(dir).join(file);
-    std::fs::write(&p, bytes).expect("scratch file");
+    let thread = format!("{:?}", std::thread::current().id());
+    let part: String = thread.chars().filter(char::is_ascii_alphanumeric).collect();
+    let tmp = scratch_dir(dir).join(format!(".{file}.{}.{part}", std::process::id()));
+    std::fs::write(&tmp, bytes).expect("scratch file");
+    std::fs::rename(&tmp, &p).expect("scratch file in place");
     p
 }
 

@@ -139,7 +139,7 @@ pub use finger::{SoftFinger, SoftFingerBuilder};
 pub use geometry::{Outline, Touch};
 pub use pipeline::{
     ContactTiming, DEEP_FRACTION, KEEP_AWAKE_FRACTION, PairFilter, SoftFingerHooks,
-    SoftFingerPipeline, Substepping,
+    SoftFingerPipeline, StiffSteps, Substepping,
 };
 pub use report::{ContactEvent, ContactFlags, ContactReport, Feature};
 pub use softgrasp_model::Fingertip;
@@ -149,6 +149,6 @@ pub mod prelude {
     pub use crate::{
         ContactEvent, ContactFlags, ContactReport, ContactTiming, Feature, Fingertip, PairFilter,
         SoftFinger, SoftFingerBuilder, SoftFingerError, SoftFingerHooks, SoftFingerPipeline,
-        Substepping,
+        StiffSteps, Substepping,
     };
 }

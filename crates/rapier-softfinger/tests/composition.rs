@@ -542,6 +542,7 @@ fn soft_load_on_a_dynamic_finger_is_the_opposite_of_the_objects() {
             .collect();
         soft.begin_step(
             &w.integration_parameters,
+            w.gravity,
             &mut w.islands,
             &mut w.bodies,
             &w.colliders,

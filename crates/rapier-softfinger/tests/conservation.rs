@@ -254,8 +254,12 @@ fn check_third_law(case: &ThirdLawCase, steps: usize) -> usize {
         .insert_with_parent(shape.density(50.0), ob, &mut w.bodies);
     w.bodies[ob].recompute_mass_properties_from_colliders(&w.colliders);
     // StepStart: the plugin takes lever arms about each body's centre of mass at the step's
-    // start, which is what `world_com` reads between the steps.
-    let mut soft = SoftFingerPipeline::new().with_timing(ContactTiming::StepStart);
+    // start, which is what `world_com` reads between the steps. The explicit load is
+    // the one pinned here (light fingers can make a step stiff; the implicit load's
+    // balance is pinned in implicit_game_step.rs).
+    let mut soft = SoftFingerPipeline::new()
+        .with_timing(ContactTiming::StepStart)
+        .with_stiff_steps(StiffSteps::Split);
     soft.insert_object(object, &mut w.colliders).unwrap();
     let bound = case
         .hull
@@ -315,6 +319,7 @@ fn check_third_law(case: &ThirdLawCase, steps: usize) -> usize {
     for step in 0..steps {
         soft.begin_step(
             &w.integration_parameters,
+            w.gravity,
             &mut w.islands,
             &mut w.bodies,
             &w.colliders,

@@ -26,6 +26,13 @@ struct Lively {
 /// that slips (μ = 0.1), squeezed from the right by a kinematic finger that moves in and out
 /// and up and down, pressed from above by a dynamic finger (μ = 0.6, radial damping); a rigid
 /// ball bounces on the floor beside them. Rapier's default 4 substeps.
+/// [`lively`] with the given way of a stiff step.
+fn lively_with(dt: f64, stiff: StiffSteps) -> Lively {
+    let mut g = lively(dt);
+    g.soft = g.soft.with_stiff_steps(stiff);
+    g
+}
+
 fn lively(dt: f64) -> Lively {
     let mut world = PhysicsWorld::new();
     world.integration_parameters.dt = real(dt);
@@ -208,7 +215,8 @@ struct Seen {
     dynamic_finger: usize,
     slipping: usize,
     events: usize,
-    split: usize,
+    /// Steps too stiff for the explicit force (ω dt above the bound).
+    stiff: usize,
 }
 
 impl Seen {
@@ -222,7 +230,7 @@ impl Seen {
             .count();
         self.slipping += g.soft.reports().iter().filter(|c| c.flags.slipping).count();
         self.events += g.soft.events().len();
-        self.split += (g.soft.substeps_for(wide(g.world.integration_parameters.dt)) > 1) as usize;
+        self.stiff += (g.soft.substeps_for(wide(g.world.integration_parameters.dt)) > 1) as usize;
         assert!(g.soft.reports().iter().all(|c| c.object == g.object));
     }
 }
@@ -260,24 +268,39 @@ fn the_same_scene_runs_bit_for_bit_the_same_twice() {
 }
 
 #[test]
-fn split_steps_at_sixty_hertz_run_bit_for_bit_the_same_twice() {
-    let seen = lockstep(lively(1.0 / 60.0), lively(1.0 / 60.0), 240, |g, _| g.step());
-    assert!(
-        seen.split > 200 && seen.dynamic_finger > 0 && seen.slipping > 10,
-        "{seen:?}"
-    );
+fn stiff_steps_at_sixty_hertz_run_bit_for_bit_the_same_twice() {
+    // Both ways of a stiff step: the implicit load (the default) and the split.
+    for stiff in [StiffSteps::Implicit, StiffSteps::Split] {
+        let seen = lockstep(
+            lively_with(1.0 / 60.0, stiff),
+            lively_with(1.0 / 60.0, stiff),
+            240,
+            |g, _| g.step(),
+        );
+        assert!(
+            seen.stiff > 200 && seen.dynamic_finger > 0 && seen.slipping > 10,
+            "{stiff:?}: {seen:?}"
+        );
+    }
 }
 
-/// A snapshot (serde_json) of the world and the plugin in the middle of a split, slipping run
-/// at 1/60 s, restored into fresh values, continues bit for bit like the uninterrupted run.
+/// A snapshot (serde_json) of the world and the plugin in the middle of a stiff, slipping run
+/// at 1/60 s (implicit and split), restored into fresh values, continues bit for bit like the uninterrupted run.
 #[cfg(feature = "serde-serialize")]
 #[test]
-fn a_restored_snapshot_of_a_split_slipping_run_continues_bit_for_bit() {
-    let mut straight = lively(1.0 / 60.0);
+fn a_restored_snapshot_of_a_stiff_slipping_run_continues_bit_for_bit() {
+    for stiff in [StiffSteps::Implicit, StiffSteps::Split] {
+        restored_snapshot_continues(stiff);
+    }
+}
+
+#[cfg(feature = "serde-serialize")]
+fn restored_snapshot_continues(stiff: StiffSteps) {
+    let mut straight = lively_with(1.0 / 60.0, stiff);
     for _ in 0..60 {
         straight.step();
     }
-    assert!(straight.soft.substeps_for(1.0 / 60.0) > 1, "splitting");
+    assert!(straight.soft.substeps_for(1.0 / 60.0) > 1, "stiff");
     assert!(straight.soft.reports().len() >= 2);
     let world_json = serde_json::to_string(&straight.world).unwrap();
     let soft_json = serde_json::to_string(&straight.soft).unwrap();
@@ -290,7 +313,7 @@ fn a_restored_snapshot_of_a_split_slipping_run_continues_bit_for_bit() {
         steps: straight.steps,
     };
     let seen = lockstep(straight, restored, 180, |g, _| g.step());
-    assert!(seen.split > 150 && seen.slipping > 10, "{seen:?}");
+    assert!(seen.stiff > 150 && seen.slipping > 10, "{seen:?}");
 }
 
 /// Rapier's `parallel` pipeline runs on the Rayon pool the calling thread is in (or on one set
@@ -315,5 +338,5 @@ fn rayon_pools_of_one_and_two_threads_give_the_same_bits() {
             g.step()
         }
     });
-    assert!(seen.split > 200, "{seen:?}");
+    assert!(seen.stiff > 200, "{seen:?}");
 }

@@ -94,6 +94,7 @@ fn the_plugin_allocates_nothing_per_step_in_steady_state() {
         set_counting(count);
         soft.begin_step(
             &w.integration_parameters,
+            w.gravity,
             &mut w.islands,
             &mut w.bodies,
             &w.colliders,

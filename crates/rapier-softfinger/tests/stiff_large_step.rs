@@ -21,7 +21,9 @@ fn grasp(substepping: Substepping) -> (PhysicsWorld, SoftFingerPipeline, RigidBo
         object,
         &mut world.bodies,
     );
-    let mut soft = SoftFingerPipeline::new().with_substepping(substepping);
+    let mut soft = SoftFingerPipeline::new()
+        .with_substepping(substepping)
+        .with_stiff_steps(StiffSteps::Split);
     soft.insert_object(co, &mut world.colliders).unwrap();
     for (x, towards) in [(0.058, std::f64::consts::PI), (-0.058, 0.0)] {
         let b = world

@@ -1,5 +1,5 @@
 //! How a [`SoftFingerPipeline`] is set up: world unit, contact timing, how
-//! rigid contact is turned off, step splitting.
+//! rigid contact is turned off, what a stiff step does.
 
 use super::SoftFingerPipeline;
 use super::state::Scratch;
@@ -88,6 +88,29 @@ impl Substepping {
     };
 }
 
+/// What a step does when its contacts are too stiff for its `dt` (ω dt
+/// above [`Substepping::max_omega_dt`]); below that bound every step is the
+/// explicit one, whichever is chosen.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(
+    feature = "serde-serialize",
+    derive(serde::Serialize, serde::Deserialize)
+)]
+pub enum StiffSteps {
+    /// One Rapier step, with the soft load made linearly implicit (backward
+    /// Euler) over the bodies in soft contact: stable at any `dt`, and
+    /// dissipative there, so a held object comes to rest (see the
+    /// [crate docs](crate#stiff-steps)). Works with
+    /// [`SoftFingerPipeline::begin_step`] around a Rapier step the caller runs.
+    #[default]
+    Implicit,
+    /// The paper's undamped law kept exact: the step is split into k Rapier
+    /// steps of dt/k, with k from [`Substepping`]. Every body of the world is
+    /// stepped k times; only [`SoftFingerPipeline::step`] and
+    /// [`SoftFingerPipeline::step_world`] split.
+    Split,
+}
+
 impl SoftFingerPipeline {
     /// An empty pipeline for a world measured in metres.
     #[must_use]
@@ -97,6 +120,7 @@ impl SoftFingerPipeline {
             timing: ContactTiming::default(),
             filter: PairFilter::default(),
             substepping: Substepping::default(),
+            stiff_steps: StiffSteps::default(),
             fingers: Vec::new(),
             objects: Vec::new(),
             reports: Vec::new(),
@@ -144,6 +168,25 @@ impl SoftFingerPipeline {
     pub fn with_substepping(mut self, substepping: Substepping) -> Self {
         self.substepping = substepping;
         self
+    }
+
+    /// The same pipeline with another [`StiffSteps`].
+    #[must_use]
+    pub fn with_stiff_steps(mut self, stiff_steps: StiffSteps) -> Self {
+        self.stiff_steps = stiff_steps;
+        self
+    }
+
+    /// What a step too stiff for its `dt` does.
+    #[must_use]
+    pub fn stiff_steps(&self) -> StiffSteps {
+        self.stiff_steps
+    }
+
+    /// Whether a step of `dt` \[s\] with this step's ω runs the implicit load.
+    pub(super) fn implicit_for(&self, dt: f64) -> bool {
+        self.stiff_steps == StiffSteps::Implicit
+            && self.omega_max * dt > self.substepping.max_omega_dt
     }
 
     /// Metres per world length unit.

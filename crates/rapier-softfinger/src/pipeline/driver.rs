@@ -42,6 +42,10 @@ struct WorldStep<'a> {
 }
 
 impl RapierStep for WorldStep<'_> {
+    fn gravity(&self) -> Vector {
+        self.world.gravity
+    }
+
     fn sets(&mut self) -> (&mut IslandManager, &mut RigidBodySet, &ColliderSet) {
         let w = &mut *self.world;
         (&mut w.islands, &mut w.bodies, &w.colliders)
@@ -72,6 +76,10 @@ struct PipelineStep<'a> {
 }
 
 impl RapierStep for PipelineStep<'_> {
+    fn gravity(&self) -> Vector {
+        self.gravity
+    }
+
     fn sets(&mut self) -> (&mut IslandManager, &mut RigidBodySet, &ColliderSet) {
         (&mut *self.islands, &mut *self.bodies, &*self.colliders)
     }
@@ -150,11 +158,16 @@ impl SoftFingerPipeline {
 
     /// The first half of a step, for callers that drive Rapier themselves:
     /// updates every contact from the step-start configuration and adds the
-    /// soft forces to the bodies. Then step Rapier with [`Self::hooks`] and
-    /// call [`Self::end_step`]. (This does not split stiff steps.)
+    /// soft loads to the bodies. Then step Rapier once with [`Self::hooks`]
+    /// and call [`Self::end_step`]. `gravity` is the world's (Rapier's
+    /// `gravity` argument): a stiff step's implicit load (see [`StiffSteps`](super::StiffSteps))
+    /// is solved together with it. That is all a caller that owns the step
+    /// has to do, at any dt; only [`StiffSteps::Split`](super::StiffSteps::Split) needs
+    /// [`Self::step`] or [`Self::step_world`].
     pub fn begin_step(
         &mut self,
         params: &IntegrationParameters,
+        gravity: Vector,
         islands: &mut IslandManager,
         bodies: &mut RigidBodySet,
         colliders: &ColliderSet,
@@ -183,6 +196,9 @@ impl SoftFingerPipeline {
         }
         if !scratch.additions.is_empty() {
             self.merge_started_contacts(&mut scratch);
+        }
+        if self.implicit_for(clock.dt) {
+            self.implicit_loads(&mut scratch, &world, &clock, gravity);
         }
         wake_bodies(&scratch, islands, bodies);
         add_loads(&mut scratch, bodies);

@@ -383,6 +383,87 @@ impl EvalContext<'_> {
     }
 }
 
+/// A collider's pose in `f64`, for the implicit step's differences: the
+/// position \[world units\] and the (cos, sin) of its frame's rotation.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Pose64 {
+    pub(super) p: Vec2,
+    pub(super) rot: (f64, f64),
+}
+
+impl Pose64 {
+    /// A frame's evaluation pose.
+    pub(super) fn of(frame: &Frame) -> Self {
+        Self {
+            p: v64(frame.translation),
+            rot: frame.rot,
+        }
+    }
+}
+
+impl EvalContext<'_> {
+    /// The force on the object \[world units\] and its point P in W of a
+    /// contact going on from `state`, with the finger frame at `finger` and
+    /// the object collider at `object`: the law of [`Self::evaluate`] at a
+    /// configuration near this step's, in `f64` throughout, without touching
+    /// the contact. Zero where the finger no longer presses in.
+    pub(super) fn force_at(
+        &self,
+        (fi, oi): (u32, u32),
+        (frame_F, frame_O): (&Frame, &Frame),
+        state: ContactDyn,
+        (finger, object): (Pose64, Pose64),
+    ) -> (Vec2, Vec2) {
+        let pair = Pair {
+            finger: &self.fingers[fi as usize],
+            object: &self.objects[oi as usize],
+            frame_F,
+            frame_O,
+        };
+        let (cos_WO, sin_WO) = object.rot;
+        let d_W = finger.p - object.p;
+        let p_OF_mm = Vec2::new(
+            cos_WO * d_W.x + sin_WO * d_W.y,
+            -sin_WO * d_W.x + cos_WO * d_W.y,
+        ) * self.mm;
+        let touch = pair.object.outline.touch(p_OF_mm);
+        let radius = pair.finger.fingertip.radius;
+        let delta_r = radius - touch.r_a;
+        let q_O = touch.point * self.inv_mm;
+        let p_WP = object.p
+            + Vec2::new(
+                cos_WO * q_O.x - sin_WO * q_O.y,
+                sin_WO * q_O.x + cos_WO * q_O.y,
+            );
+        if delta_r <= 0.0 {
+            return (Vec2::ZERO, p_WP);
+        }
+        let u_O = touch.direction;
+        let u_W = Vec2::new(
+            cos_WO * u_O.x - sin_WO * u_O.y,
+            sin_WO * u_O.x + cos_WO * u_O.y,
+        );
+        let (cos_WF, sin_WF) = finger.rot;
+        let u_F = Vec2::new(
+            cos_WF * u_W.x + sin_WF * u_W.y,
+            -sin_WF * u_W.x + cos_WF * u_W.y,
+        );
+        let g = Geometry {
+            p_WF: vr(finger.p),
+            p_WP: vr(p_WP),
+            touch,
+            delta_r,
+            deep: touch.r_a <= DEEP_FRACTION * radius,
+            u_W,
+            u_F,
+        };
+        let angles = self.roll(&pair, &g, Some(state), false);
+        let forces = self.forces(&pair, &g, angles);
+        let f_P_W = (u_W * forces.f_r + u_W.perp() * forces.f_phi) * self.inv_meters_per_unit;
+        (f_P_W, p_WP)
+    }
+}
+
 /// A pair's entries and frames.
 struct Pair<'a> {
     finger: &'a FingerEntry,

@@ -14,6 +14,7 @@ mod driver;
 mod evaluation;
 mod frame;
 mod hooks;
+mod implicit;
 mod math;
 mod neighbours;
 mod registration;
@@ -21,7 +22,9 @@ mod split;
 mod state;
 mod walk;
 
-pub use config::{ContactTiming, DEEP_FRACTION, KEEP_AWAKE_FRACTION, PairFilter, Substepping};
+pub use config::{
+    ContactTiming, DEEP_FRACTION, KEEP_AWAKE_FRACTION, PairFilter, StiffSteps, Substepping,
+};
 pub use hooks::SoftFingerHooks;
 
 use crate::report::{ContactEvent, ContactReport};
@@ -50,6 +53,7 @@ pub struct SoftFingerPipeline {
     timing: ContactTiming,
     filter: PairFilter,
     substepping: Substepping,
+    stiff_steps: StiffSteps,
     fingers: Vec<FingerEntry>,
     objects: Vec<ObjectEntry>,
     /// Reports and states of the contacts, in lockstep, sorted by (finger, object) index.

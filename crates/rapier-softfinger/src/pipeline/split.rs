@@ -3,6 +3,7 @@
 //! [`SoftFingerPipeline::step`] and [`SoftFingerPipeline::step_world`].
 
 use super::SoftFingerPipeline;
+use super::config::StiffSteps;
 use super::hooks::SoftFingerHooks;
 use crate::convert::{f, r};
 use crate::rapier::prelude::*;
@@ -10,6 +11,8 @@ use crate::report::ContactEvent;
 
 /// One Rapier step, however the caller runs it.
 pub(super) trait RapierStep {
+    /// The world's gravity.
+    fn gravity(&self) -> Vector;
     /// The sets the soft contacts read and load.
     fn sets(&mut self) -> (&mut IslandManager, &mut RigidBodySet, &ColliderSet);
     /// Steps Rapier with `params` and `hooks`.
@@ -37,10 +40,18 @@ impl SoftFingerPipeline {
         hooks: &dyn PhysicsHooks,
     ) {
         let dt = f(params.dt);
+        let gravity = rapier.gravity();
+        if self.stiff_steps == StiffSteps::Implicit {
+            let (islands, bodies, colliders) = rapier.sets();
+            self.begin_step(params, gravity, islands, bodies, colliders, hooks);
+            rapier.step(params, &SoftFingerHooks::new(self, hooks));
+            self.end_step(rapier.sets().1);
+            return;
+        }
         let mut k = self.substeps_for(dt);
         if k == 1 {
             let (islands, bodies, colliders) = rapier.sets();
-            self.begin_step(params, islands, bodies, colliders, hooks);
+            self.begin_step(params, gravity, islands, bodies, colliders, hooks);
             k = self.substeps_for(dt);
             if k == 1 {
                 rapier.step(params, &SoftFingerHooks::new(self, hooks));
@@ -58,7 +69,7 @@ impl SoftFingerPipeline {
         for j in 1..=k {
             self.move_kinematic(rapier.sets().1, j, k);
             let (islands, bodies, colliders) = rapier.sets();
-            self.begin_step(&part, islands, bodies, colliders, hooks);
+            self.begin_step(&part, gravity, islands, bodies, colliders, hooks);
             rapier.step(&part, &SoftFingerHooks::new(self, hooks));
             self.end_step(rapier.sets().1);
             all_events.append(&mut self.events);

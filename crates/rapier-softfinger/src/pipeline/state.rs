@@ -3,6 +3,7 @@
 //! the buffers a step reuses.
 
 use super::frame::Frames;
+use super::implicit::ImplicitScratch;
 use crate::finger::SoftFinger;
 use crate::geometry::Outline;
 use crate::rapier::prelude::*;
@@ -148,4 +149,6 @@ pub(super) struct Scratch {
     pub(super) cells: Vec<(i64, i64, u32)>,
     /// Position-based kinematic bodies of a split step: start and target.
     pub(super) kinematic: Vec<(RigidBodyHandle, Pose, Pose)>,
+    /// The implicit load's buffers.
+    pub(super) implicit: ImplicitScratch,
 }

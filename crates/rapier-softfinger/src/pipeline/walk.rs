@@ -12,10 +12,10 @@ use crate::report::{ContactEvent, ContactReport};
 
 /// The contacts' reports, states and events, apart from what their
 /// evaluation reads.
-struct Contacts<'a> {
-    reports: &'a mut [ContactReport],
-    states: &'a mut [ContactDyn],
-    events: &'a mut Vec<ContactEvent>,
+pub(super) struct Contacts<'a> {
+    pub(super) reports: &'a mut [ContactReport],
+    pub(super) states: &'a mut [ContactDyn],
+    pub(super) events: &'a mut Vec<ContactEvent>,
 }
 
 /// What the walk found.
@@ -65,7 +65,7 @@ fn next_pair(
 impl SoftFingerPipeline {
     /// The pipeline split into what a contact's evaluation reads, the
     /// contacts it writes, the neighbour list and its references.
-    fn parts<'a>(
+    pub(super) fn parts<'a>(
         &'a mut self,
         world: &WorldRef<'a>,
         stamp: u32,

@@ -1,0 +1,373 @@
+//! The linearly implicit soft load of a step too stiff for the explicit one
+//! ([`StiffSteps::Implicit`](super::StiffSteps::Implicit)): backward Euler
+//! over each island of bodies that share soft contacts.
+//!
+//! With q = (x, y, θ) of each dynamic body (its centre of mass and its
+//! rotation about it), G(q) the soft load the contacts put on it and
+//! J = ∂G/∂q over the island, the step solves
+//!
+//! (1 + dt D W − dt² W J) Δv = dt (W G + a_ext) + (1 − α) dt² W J v,
+//!
+//! W the effective inverse mass matrix, v the velocities at the step's
+//! start, a_ext the acceleration of gravity and of the user's own force, α
+//! the fraction of the step the contacts were evaluated at (see
+//! [`ContactTiming`](super::ContactTiming)) and D = 0 (the finger's radial
+//! damping stays explicit). It then hands Rapier the load that gives this Δv
+//! together with gravity and the user's force: G′ = W⁻¹ (Δv/dt − a_ext).
+//!
+//! J is found by central differences of the law itself
+//! (`EvalContext::force_at`), each contact continuing from the state this
+//! step left it in: no stiffness is derived a second time, and whatever the
+//! law does (rolling, the base, the friction cap, a vertex) is in it. At
+//! rest (v = 0, G balancing a_ext) G′ = G: the law's equilibria are the
+//! step's.
+
+// Frame-carrying names keep the frame letters upper case, as in the evaluation.
+#![allow(non_snake_case)]
+
+use super::SoftFingerPipeline;
+use super::driver::{StepClock, WorldRef};
+use super::evaluation::Pose64;
+use super::frame::Frame;
+use super::state::{Loads, Scratch};
+use crate::convert::{f, v64};
+use crate::rapier::prelude::*;
+use softgrasp_model::Vec2;
+
+/// Coordinates per body: x, y \[world units\], θ \[rad\].
+const DOF: usize = 3;
+
+/// Step of the central differences, as a fraction of the fingertip radius
+/// (and of the lever, for rotations): small against δ_r and the contact's
+/// curvature, large against the rounding of the poses.
+const DIFFERENCE_FRACTION: f64 = 1e-4;
+
+/// The implicit stage's buffers, reused from step to step.
+#[derive(Clone, Debug, Default)]
+pub(super) struct ImplicitScratch {
+    /// Union–find parents over the step's loads (the loaded bodies).
+    parent: Vec<u32>,
+    /// ∂G_row/∂q_col blocks, row-major, by (row load, column load).
+    blocks: Vec<(u32, u32, [f64; DOF * DOF])>,
+    /// Loads sorted by island and body, as (island's first body, body, load),
+    /// bodies by arena index: the order the loads were made in (which a
+    /// restored snapshot need not repeat) does not reach the solve's rounding.
+    order: Vec<(u32, u32, u32)>,
+    /// Per island root: its first body's arena index.
+    first: Vec<u32>,
+    /// Each load's place in its island.
+    place: Vec<u32>,
+    /// The island's matrix and right-hand side.
+    a: Vec<f64>,
+    b: Vec<f64>,
+    /// Per load: W, v and a_ext, each (x, y, θ).
+    bodies: Vec<[[f64; DOF]; 3]>,
+}
+
+/// The load index of a frame's body if this step loads it and it is dynamic.
+fn dynamic_load(frame: &Frame, loads: &Loads, stamp: u32) -> Option<u32> {
+    if frame.ty != RigidBodyType::Dynamic {
+        return None;
+    }
+    let h = frame.body()?;
+    let i = h.0.into_raw_parts().0 as usize;
+    let &(s, at) = loads.body_stamp.get(i)?;
+    (s == stamp).then_some(at)
+}
+
+/// A collider pose turned by `angle` \[rad\] about `centre` and moved by `shift`.
+fn moved(pose: Pose64, centre: Vec2, shift: Vec2, angle: f64) -> Pose64 {
+    let (s, c) = angle.sin_cos();
+    let d = pose.p - centre;
+    let (rc, rs) = pose.rot;
+    Pose64 {
+        p: centre + shift + Vec2::new(c * d.x - s * d.y, s * d.x + c * d.y),
+        rot: (c * rc - s * rs, s * rc + c * rs),
+    }
+}
+
+fn find(parent: &mut [u32], mut i: u32) -> u32 {
+    while parent[i as usize] != i {
+        let up = parent[parent[i as usize] as usize];
+        parent[i as usize] = up;
+        i = up;
+    }
+    i
+}
+
+impl SoftFingerPipeline {
+    /// Replaces this step's explicit loads by the implicit ones.
+    pub(super) fn implicit_loads(
+        &mut self,
+        scratch: &mut Scratch,
+        world: &WorldRef,
+        clock: &StepClock,
+        gravity: Vector,
+    ) {
+        let n = scratch.loads.loads.len();
+        if n == 0 {
+            return;
+        }
+        let mut work = std::mem::take(&mut scratch.implicit);
+        work.parent.clear();
+        work.parent.extend(0..n as u32);
+        work.blocks.clear();
+        self.differentiate(scratch, world, clock, &mut work);
+        read_bodies(&scratch.loads, world.bodies, gravity, &mut work.bodies);
+
+        solve_islands(&mut work, &mut scratch.loads, clock);
+        scratch.implicit = work;
+    }
+
+    /// The blocks of J, by central differences of every contact evaluated
+    /// this step, and the islands they join.
+    fn differentiate(
+        &mut self,
+        scratch: &Scratch,
+        world: &WorldRef,
+        clock: &StepClock,
+        work: &mut ImplicitScratch,
+    ) {
+        let (ctx, contacts, _, _) = self.parts(world, clock.stamp);
+        let loads = &scratch.loads;
+        let (mut frame_F, mut frame_O) = (Frame::default(), Frame::default());
+        for (st, rep) in contacts.states.iter().zip(contacts.reports.iter()) {
+            if st.dead {
+                continue;
+            }
+            // Read again: a walk over a valid neighbour list keeps its frames in locals.
+            let (finger, object) = (&ctx.fingers[st.fi as usize], &ctx.objects[st.oi as usize]);
+            let (bodies, colliders) = (world.bodies, world.colliders);
+            let (dt, alpha) = (clock.dt, clock.alpha);
+            frame_F.read(
+                finger.handle,
+                Some(finger.local),
+                bodies,
+                colliders,
+                dt,
+                alpha,
+            );
+            frame_O.read(object.handle, None, bodies, colliders, dt, alpha);
+            let (frame_F, frame_O) = (&frame_F, &frame_O);
+            if !frame_F.moving() && !frame_O.moving() {
+                continue;
+            }
+            let load_O = dynamic_load(frame_O, loads, clock.stamp);
+            let load_F = dynamic_load(frame_F, loads, clock.stamp);
+            if load_O.is_none() && load_F.is_none() {
+                continue;
+            }
+            let h = DIFFERENCE_FRACTION * ctx.fingers[st.fi as usize].fingertip.radius * ctx.inv_mm;
+            let p_WP = v64(rep.point);
+            let sides = [(load_O, frame_O, true), (load_F, frame_F, false)];
+            for (column, frame, is_object) in sides {
+                let Some(column) = column else { continue };
+                let com = frame.com();
+                let lever = (p_WP - com).norm().max(h / DIFFERENCE_FRACTION);
+                let mut d_O = [0.0; DOF * DOF];
+                let mut d_F = [0.0; DOF * DOF];
+                for k in 0..DOF {
+                    let step = if k < 2 { h } else { h / lever };
+                    let mut sum_O = [0.0; DOF];
+                    let mut sum_F = [0.0; DOF];
+                    for sign in [1.0, -1.0] {
+                        let e = sign * step;
+                        let (shift, angle) = match k {
+                            0 => (Vec2::new(e, 0.0), 0.0),
+                            1 => (Vec2::new(0.0, e), 0.0),
+                            _ => (Vec2::ZERO, e),
+                        };
+                        let (mut pose_F, mut pose_O) = (Pose64::of(frame_F), Pose64::of(frame_O));
+                        let (mut com_F, mut com_O) = (frame_F.com(), frame_O.com());
+                        if is_object {
+                            pose_O = moved(pose_O, com, shift, angle);
+                            com_O = com_O + shift;
+                        } else {
+                            pose_F = moved(pose_F, com, shift, angle);
+                            com_F = com_F + shift;
+                        }
+                        let pair = (st.fi, st.oi);
+                        let (f_W, p) =
+                            ctx.force_at(pair, (frame_F, frame_O), *st, (pose_F, pose_O));
+                        let g_O = [f_W.x, f_W.y, (p - com_O).cross(f_W)];
+                        let g_F = [-f_W.x, -f_W.y, -(p - com_F).cross(f_W)];
+                        for row in 0..DOF {
+                            sum_O[row] += sign * g_O[row];
+                            sum_F[row] += sign * g_F[row];
+                        }
+                    }
+                    for row in 0..DOF {
+                        d_O[row * DOF + k] = sum_O[row] / (2.0 * step);
+                        d_F[row * DOF + k] = sum_F[row] / (2.0 * step);
+                    }
+                }
+                if let Some(row) = load_O {
+                    work.blocks.push((row, column, d_O));
+                }
+                if let Some(row) = load_F {
+                    work.blocks.push((row, column, d_F));
+                }
+            }
+            if let (Some(a), Some(b)) = (load_O, load_F) {
+                let (ra, rb) = (find(&mut work.parent, a), find(&mut work.parent, b));
+                work.parent[ra.max(rb) as usize] = ra.min(rb);
+            }
+        }
+    }
+}
+
+/// W, v and a_ext of every loaded body, in world units.
+fn read_bodies(
+    loads: &Loads,
+    bodies: &RigidBodySet,
+    gravity: Vector,
+    out: &mut Vec<[[f64; DOF]; 3]>,
+) {
+    out.clear();
+    for l in &loads.loads {
+        let Some(b) = bodies.get(l.body) else {
+            out.push([[0.0; DOF]; 3]);
+            continue;
+        };
+        let mp = b.mass_properties();
+        let w = [
+            f(mp.effective_inv_mass.x),
+            f(mp.effective_inv_mass.y),
+            f(mp.effective_world_inv_inertia),
+        ];
+        let v = [f(b.linvel().x), f(b.linvel().y), f(b.angvel())];
+        let g = v64(gravity) * f(b.gravity_scale());
+        let user = v64(b.user_force());
+        let a_ext = [
+            if w[0] > 0.0 { g.x + w[0] * user.x } else { 0.0 },
+            if w[1] > 0.0 { g.y + w[1] * user.y } else { 0.0 },
+            w[2] * f(b.user_torque()),
+        ];
+        out.push([w, v, a_ext]);
+    }
+}
+
+/// Solves every island's system and writes its loads.
+fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepClock) {
+    let n = loads.loads.len();
+    let ImplicitScratch {
+        parent,
+        blocks,
+        order,
+        first,
+        place,
+        a,
+        b,
+        bodies,
+    } = work;
+    let body_index = |i: usize| loads.loads[i].body.0.into_raw_parts().0;
+    first.clear();
+    first.resize(n, u32::MAX);
+    for i in 0..n {
+        let root = find(parent, i as u32) as usize;
+        first[root] = first[root].min(body_index(i));
+    }
+    order.clear();
+    for i in 0..n {
+        let root = find(parent, i as u32) as usize;
+        order.push((first[root], body_index(i), i as u32));
+    }
+    order.sort_unstable();
+    place.clear();
+    place.resize(n, 0);
+    let dt = clock.dt;
+    let lag = 1.0 - clock.alpha;
+    let mut start = 0;
+    while start < n {
+        let island = order[start].0;
+        let root = find(parent, order[start].2);
+        let end = start + order[start..].iter().take_while(|o| o.0 == island).count();
+        for (j, &(_, _, i)) in order[start..end].iter().enumerate() {
+            place[i as usize] = j as u32;
+        }
+        let m = DOF * (end - start);
+        a.clear();
+        a.resize(m * m, 0.0);
+        b.clear();
+        b.resize(m, 0.0);
+        for (j, &(_, _, i)) in order[start..end].iter().enumerate() {
+            let [w, _, a_ext] = bodies[i as usize];
+            let l = &loads.loads[i as usize];
+            let g = [l.force.x, l.force.y, l.torque];
+            for k in 0..DOF {
+                a[(DOF * j + k) * m + DOF * j + k] = 1.0;
+                b[DOF * j + k] = dt * (w[k] * g[k] + a_ext[k]);
+            }
+        }
+        for &(row, col, ref d) in blocks.iter() {
+            if find(parent, row) != root {
+                continue;
+            }
+            let (jr, jc) = (place[row as usize] as usize, place[col as usize] as usize);
+            let w = bodies[row as usize][0];
+            let v = bodies[col as usize][1];
+            for k in 0..DOF {
+                for c in 0..DOF {
+                    let wj = w[k] * d[k * DOF + c];
+                    a[(DOF * jr + k) * m + DOF * jc + c] -= dt * dt * wj;
+                    b[DOF * jr + k] += lag * dt * dt * wj * v[c];
+                }
+            }
+        }
+        if solve(a, b, m) {
+            for (j, &(_, _, i)) in order[start..end].iter().enumerate() {
+                let [w, _, a_ext] = bodies[i as usize];
+                let l = &mut loads.loads[i as usize];
+                let dv = &b[DOF * j..DOF * j + DOF];
+                let load = |k: usize, explicit: f64| {
+                    if w[k] > 0.0 {
+                        (dv[k] / dt - a_ext[k]) / w[k]
+                    } else {
+                        explicit
+                    }
+                };
+                l.force = Vec2::new(load(0, l.force.x), load(1, l.force.y));
+                l.torque = load(2, l.torque);
+            }
+        }
+        start = end;
+    }
+}
+
+/// Solves a x = b in place (b becomes x) by Gaussian elimination with
+/// partial pivoting; false, leaving the explicit loads, if a is singular or
+/// the solution is not finite.
+fn solve(a: &mut [f64], b: &mut [f64], m: usize) -> bool {
+    for col in 0..m {
+        let pivot = (col..m)
+            .max_by(|&i, &j| a[i * m + col].abs().total_cmp(&a[j * m + col].abs()))
+            .unwrap_or(col);
+        if a[pivot * m + col] == 0.0 || !a[pivot * m + col].is_finite() {
+            return false;
+        }
+        if pivot != col {
+            for c in 0..m {
+                a.swap(pivot * m + c, col * m + c);
+            }
+            b.swap(pivot, col);
+        }
+        let inv = 1.0 / a[col * m + col];
+        for row in col + 1..m {
+            let factor = a[row * m + col] * inv;
+            if factor != 0.0 {
+                for c in col..m {
+                    a[row * m + c] -= factor * a[col * m + c];
+                }
+                b[row] -= factor * b[col];
+            }
+        }
+    }
+    for col in (0..m).rev() {
+        let mut x = b[col];
+        for c in col + 1..m {
+            x -= a[col * m + c] * b[c];
+        }
+        b[col] = x / a[col * m + col];
+    }
+    b.iter().all(|x| x.is_finite())
+}
