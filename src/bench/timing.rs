@@ -110,24 +110,7 @@ pub fn sweep_speedup(quick: bool) -> (f64, usize) {
     let threads = std::thread::available_parallelism().map_or(1, usize::from);
     let grasps = sweep_grasps(if quick { 128 } else { 256 });
     let thetas = if quick { 20_000 } else { 40_000 };
-    let pool = |n| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build()
-            .expect("thread pool")
-    };
-    let (one, all) = (pool(1), pool(threads));
-    let mut ratios = Vec::new();
-    for _ in 0..5 {
-        let t0 = Instant::now();
-        black_box(one.install(|| sweep_work(&grasps, thetas)));
-        let t1 = t0.elapsed().as_secs_f64();
-        let t0 = Instant::now();
-        black_box(all.install(|| sweep_work(&grasps, thetas)));
-        let tn = t0.elapsed().as_secs_f64();
-        ratios.push(t1 / tn);
-    }
-    (median(ratios), threads)
+    (speedup(threads, || sweep_work(&grasps, thetas)), threads)
 }
 
 /// Speed-up of an atlas grid (example 1's object, dynamic runs included) on
@@ -145,6 +128,13 @@ pub fn atlas_speedup(quick: bool, threads: usize) -> f64 {
         dt: 1e-4,
         lock_translation: true,
     };
+    speedup(threads, || grid(&base, &ls, &hs, Some(&dynamic)))
+}
+
+/// The median over five runs of `work`'s time on one thread over its time
+/// on `threads`: each run times both, one right after the other, so that a
+/// change in the machine's load between runs falls on both alike.
+fn speedup<R: Send>(threads: usize, work: impl Fn() -> R + Sync) -> f64 {
     let pool = |n| {
         rayon::ThreadPoolBuilder::new()
             .num_threads(n)
@@ -155,10 +145,10 @@ pub fn atlas_speedup(quick: bool, threads: usize) -> f64 {
     let mut ratios = Vec::new();
     for _ in 0..5 {
         let t0 = Instant::now();
-        black_box(one.install(|| grid(&base, &ls, &hs, Some(&dynamic))));
+        black_box(one.install(&work));
         let t1 = t0.elapsed().as_secs_f64();
         let t0 = Instant::now();
-        black_box(all.install(|| grid(&base, &ls, &hs, Some(&dynamic))));
+        black_box(all.install(&work));
         ratios.push(t1 / t0.elapsed().as_secs_f64());
     }
     median(ratios)

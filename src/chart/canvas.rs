@@ -27,6 +27,17 @@ pub fn draw_err<E: std::fmt::Debug>(e: E) -> PlotError {
     PlotError::Draw(format!("{e:?}"))
 }
 
+/// Closes the SVG document that plotters wrote into `buf` with `overlay`
+/// inside it: the elements drawn by hand with sub-pixel coordinates, which
+/// must come after plotters' own so that they are drawn over them.
+pub(crate) fn close_with_overlay(mut buf: String, overlay: &str) -> String {
+    let end = buf.rfind("</svg>").unwrap_or(buf.len());
+    buf.truncate(end);
+    buf.push_str(overlay);
+    buf.push_str("</svg>\n");
+    buf
+}
+
 /// The points of `p` whose coordinates are both finite: a NaN or an
 /// infinity would poison the axis range of the whole chart.
 pub(crate) fn finite_points(p: &[(f64, f64)]) -> Vec<(f64, f64)> {

@@ -1,7 +1,7 @@
 //! Geometry drawings: polygons, polylines and arrows in mm on equal axes,
 //! with a legend.
 
-use super::canvas::{PlotError, WIDTH, draw_err, finite_points};
+use super::canvas::{PlotError, WIDTH, close_with_overlay, draw_err, finite_points};
 use super::line::{Curve, LegendBox, PixelMap, hex, tick_formatter};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -76,11 +76,7 @@ pub fn drawing_svg(d: &Drawing, height: u32) -> Result<String, PlotError> {
         overlay = draw_drawing(&root, d)?;
         root.present().map_err(draw_err)?;
     }
-    let end = buf.rfind("</svg>").unwrap_or(buf.len());
-    buf.truncate(end);
-    buf.push_str(&overlay);
-    buf.push_str("</svg>\n");
-    Ok(buf)
+    Ok(close_with_overlay(buf, &overlay))
 }
 
 /// Draws the frame with plotters and returns the shapes and the legend as

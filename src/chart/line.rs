@@ -7,7 +7,7 @@
 //! pixel, which shows as stair steps on a smooth curve), clipped to the
 //! plotting area so that a curve leaving a cut y range stops at the frame.
 
-use super::canvas::{PlotError, WIDTH, draw_err, finite_points};
+use super::canvas::{PlotError, WIDTH, close_with_overlay, draw_err, finite_points};
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
@@ -115,11 +115,7 @@ pub fn stacked_charts_svg(charts: &[LineChart], height: u32) -> Result<String, P
         }
         root.present().map_err(draw_err)?;
     }
-    let end = buf.rfind("</svg>").unwrap_or(buf.len());
-    buf.truncate(end);
-    buf.push_str(&overlay);
-    buf.push_str("</svg>\n");
-    Ok(buf)
+    Ok(close_with_overlay(buf, &overlay))
 }
 
 /// Font size of tick labels \[px\].

@@ -1,7 +1,7 @@
 //! `softgrasp atlas`: the map of which stability criteria hold for a
 //! symmetric two-finger grasp over the contact height l and half width h.
 
-use super::common::{check_figure_path, plot_error, write_figure};
+use super::common::{RunArgs, check_figure_path, plot_error, write_figure};
 use crate::atlas::{AtlasBase, DynamicOptions, criterion_tallies, grid, to_csv, to_svg};
 use crate::error::CliError;
 use crate::number::sig;
@@ -19,6 +19,11 @@ const MAX_CELLS: usize = 20_000;
 
 /// Arguments of `softgrasp atlas`.
 #[derive(Debug, Args)]
+#[command(
+    mut_arg("omega0", |a| a.help(r"Perturbation: initial angular velocity of the object \[rad/s\]")),
+    mut_arg("duration", |a| a.help(r"Simulated time of each dynamic check \[s\]")),
+    mut_arg("dt", |a| a.help(r"Time step of the dynamic checks \[s\]"))
+)]
 pub(crate) struct AtlasArgs {
     /// A scene file giving the object, fingertip, φ(0) and δ_r(0) (default: --preset ex1).
     #[arg(long, value_name = "FILE", conflicts_with = "preset")]
@@ -50,30 +55,8 @@ pub(crate) struct AtlasArgs {
     /// Friction coefficient of the hard-finger criterion (12).
     #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
     mu: f64,
-    /// Perturbation: initial angular velocity of the object \[rad/s\].
-    #[arg(
-        long,
-        value_name = "RAD_PER_S",
-        default_value_t = 1.0,
-        allow_hyphen_values = true
-    )]
-    omega0: f64,
-    /// Simulated time of each dynamic check \[s\].
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 0.2,
-        allow_hyphen_values = true
-    )]
-    duration: f64,
-    /// Time step of the dynamic checks \[s\].
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 1e-4,
-        allow_hyphen_values = true
-    )]
-    dt: f64,
+    #[command(flatten)]
+    run: RunArgs,
     /// Lock the object's translation in the dynamic check (the paper's
     /// rotation-only setting); by default it is free under gravity.
     #[arg(long)]
@@ -101,9 +84,9 @@ pub(crate) fn run(a: &AtlasArgs) -> Result<String, CliError> {
         .into());
     }
     let dynamic = DynamicOptions {
-        omega0: a.omega0,
-        duration: a.duration,
-        dt: a.dt,
+        omega0: a.run.omega0,
+        duration: a.run.duration,
+        dt: a.run.dt,
         lock_translation: a.lock_translation,
     };
     let started = std::time::Instant::now();
@@ -172,20 +155,20 @@ fn check_dynamic(a: &AtlasArgs) -> Result<(), InputError> {
             "must be a finite number >= 0",
         ));
     }
-    if !a.omega0.is_finite() || a.omega0.abs() > 100.0 {
+    if !a.run.omega0.is_finite() || a.run.omega0.abs() > 100.0 {
         return Err(InputError::new(
             "--omega0",
-            show(a.omega0),
+            show(a.run.omega0),
             "must be in [-100, 100] rad/s",
         ));
     }
-    positive_in("--duration", a.duration, 10.0, "s")?;
-    positive_in("--dt", a.dt, 1e-3, "s")?;
-    let steps = a.duration / a.dt;
+    positive_in("--duration", a.run.duration, 10.0, "s")?;
+    positive_in("--dt", a.run.dt, 1e-3, "s")?;
+    let steps = a.run.duration / a.run.dt;
     if steps > 1e6 {
         return Err(InputError::new(
             "--duration",
-            show(a.duration),
+            show(a.run.duration),
             format!(
                 "asks for {} steps per cell; at most 1000000 (raise --dt)",
                 show(steps.round())
@@ -262,9 +245,9 @@ fn title(a: &AtlasArgs, scene: &Scene) -> String {
     format!(
         "{}, its width and contact height varied: where the grasp carrying its weight is stable\ndynamic check: kick ω₀ = {} rad/s, {} s, dt = {} s, {}",
         scene.name,
-        show(a.omega0),
-        show(a.duration),
-        show(a.dt),
+        show(a.run.omega0),
+        show(a.run.duration),
+        show(a.run.dt),
         if a.lock_translation {
             "translation locked"
         } else {

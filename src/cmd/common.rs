@@ -40,6 +40,38 @@ impl SceneSource {
     }
 }
 
+/// A released run's settings, shared by the commands that run one (`atlas`,
+/// `plot`): the same flags with the same defaults and limits of syntax.
+/// Their help texts stay with each command, set there by `mut_arg`, because
+/// what the run is for differs between them.
+#[derive(Debug, Args)]
+pub(crate) struct RunArgs {
+    // Initial angular velocity [rad/s].
+    #[arg(
+        long,
+        value_name = "RAD_PER_S",
+        default_value_t = 1.0,
+        allow_hyphen_values = true
+    )]
+    pub omega0: f64,
+    // Simulated time [s].
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 0.2,
+        allow_hyphen_values = true
+    )]
+    pub duration: f64,
+    // Time step [s].
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 1e-4,
+        allow_hyphen_values = true
+    )]
+    pub dt: f64,
+}
+
 /// Output format of tables.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub(crate) enum TableFormat {

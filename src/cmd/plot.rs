@@ -1,7 +1,7 @@
 //! `softgrasp plot`: one of the paper's figures, or a release run, as SVG
 //! or PNG.
 
-use super::common::{SceneSource, check_figure_path, plot_error, write_figure};
+use super::common::{RunArgs, SceneSource, check_figure_path, plot_error, write_figure};
 use crate::error::CliError;
 use crate::figures::{FigureKind, MomentOptions, RangeOptions, ReleaseOptions, figure};
 use clap::Args;
@@ -10,6 +10,11 @@ use std::path::PathBuf;
 
 /// Arguments of `softgrasp plot`.
 #[derive(Debug, Args)]
+#[command(
+    mut_arg("omega0", |a| a.help(r"release: initial angular velocity \[rad/s\]")),
+    mut_arg("duration", |a| a.help(r"release: simulated time \[s\]")),
+    mut_arg("dt", |a| a.help(r"moments: time step of the plugin's quasi-static sweep; release: of the run \[s\]"))
+)]
 pub(crate) struct PlotArgs {
     #[command(flatten)]
     /// The scene.
@@ -37,30 +42,8 @@ pub(crate) struct PlotArgs {
     /// (default: chosen from the curves, cut where they run off at a fingertip base).
     #[arg(long, value_name = "Y", allow_hyphen_values = true)]
     y_max: Option<f64>,
-    /// release: initial angular velocity \[rad/s\].
-    #[arg(
-        long,
-        value_name = "RAD_PER_S",
-        default_value_t = 1.0,
-        allow_hyphen_values = true
-    )]
-    omega0: f64,
-    /// release: simulated time \[s\].
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 0.2,
-        allow_hyphen_values = true
-    )]
-    duration: f64,
-    /// moments: time step of the plugin's quasi-static sweep; release: of the run \[s\].
-    #[arg(
-        long,
-        value_name = "S",
-        default_value_t = 1e-4,
-        allow_hyphen_values = true
-    )]
-    dt: f64,
+    #[command(flatten)]
+    run: RunArgs,
 }
 
 /// `A:B` in degrees.
@@ -104,10 +87,10 @@ fn check_kind(a: &PlotArgs) -> Result<(), InputError> {
 pub(crate) fn run(a: &PlotArgs) -> Result<String, CliError> {
     check_figure_path("--out", &a.out)?;
     check_kind(a)?;
-    if !(a.dt.is_finite() && a.dt > 0.0 && a.dt <= 1e-3) {
+    if !(a.run.dt.is_finite() && a.run.dt > 0.0 && a.run.dt <= 1e-3) {
         return Err(InputError::new(
             "--dt",
-            softgrasp_model::error::show(a.dt),
+            softgrasp_model::error::show(a.run.dt),
             "must be in (0, 1e-3] s",
         )
         .into());
@@ -122,12 +105,12 @@ pub(crate) fn run(a: &PlotArgs) -> Result<String, CliError> {
         scale_m_phi: a.scale_m_phi,
         scale_m_h: a.scale_m_h,
         simulate: !a.no_sim,
-        dt: a.dt,
+        dt: a.run.dt,
         range,
         release: ReleaseOptions {
-            omega0: a.omega0,
-            duration: a.duration,
-            dt: a.dt,
+            omega0: a.run.omega0,
+            duration: a.run.duration,
+            dt: a.run.dt,
         },
     };
     let svg = figure(&scene, a.kind, &opt).map_err(|e| plot_error(e, &a.out))?;
