@@ -15,6 +15,9 @@ const UNEVEN: &str = r#"{"name": "uneven", "finger": {"radius": 10.0, "k_r": 0.3
     {"l": -40.0, "h": 50.0, "phi0_deg": 90.0, "delta_r0": 2.0, "delta_phi0_deg": -10.0}
   ]}"#;
 
+/// `softgrasp check` of `json` written to the scratch file `file`. Each
+/// test names files of its own: the tests run in parallel, and a file that
+/// another test is rewriting can be read while it is empty.
 fn check(file: &str, json: &str, format: &str) -> String {
     let p = scratch_file("cli_check_equilibrium", file, json.as_bytes());
     success_stdout(&softgrasp(&[
@@ -126,7 +129,8 @@ fn keys(v: &serde_json::Value, out: &mut Vec<String>) {
 #[test]
 fn check_json_names_every_angle_with_its_unit() {
     let mut ks = Vec::new();
-    let v: serde_json::Value = serde_json::from_str(&check("uneven.json", UNEVEN, "json")).unwrap();
+    let v: serde_json::Value =
+        serde_json::from_str(&check("uneven-keys.json", UNEVEN, "json")).unwrap();
     keys(&v, &mut ks);
     let v: serde_json::Value = serde_json::from_str(&success_stdout(&softgrasp(&[
         "check", "--preset", "ex1", "--format", "json",
