@@ -2,11 +2,13 @@
 //! between the soft fingers equals the closed-form M(θ) across each preset's
 //! valid range, that the plugin reports the same torque, and that beyond a
 //! range end (one contact lost) it equals the model's moment of the remaining
-//! finger alone.
+//! finger alone; and that at 60 Hz, where the step is stiff and its load
+//! implicit, the torque that holds the object still is M(θ) all the same.
 
 mod support;
 
-use softgrasp::simulate::{SweepPoint, quasi_static_sweep};
+use softgrasp::scene_world::{SceneOptions, SceneWorld, build_world};
+use softgrasp::simulate::{SWEEP_INCREMENT_DEG, SweepPoint, quasi_static_sweep};
 use softgrasp_model::{Grasp, Regime, Scene};
 use support::{engine_is_f64, real_epsilon};
 
@@ -161,4 +163,79 @@ fn beyond_range_end_lost_contact_gives_no_force() {
             assert!((p.torque_reported - p.torque_sim).abs() <= report_tolerance() * m.abs());
         }
     }
+}
+
+/// Sets the object at θ \[rad\] at rest, adds `torque` \[N·m\] of the
+/// user's own and steps once; returns Δω \[rad/s\].
+fn hold_and_step(sim: &mut SceneWorld, theta: f64, torque: f64) -> f64 {
+    use rapier_softfinger::rapier::prelude::*;
+    let b = &mut sim.world.bodies[sim.object];
+    b.set_position(Pose::new(Vector::ZERO, theta as Real), true);
+    b.set_angvel(0.0, true);
+    b.reset_torques(true);
+    b.add_torque(torque as Real, true);
+    sim.step();
+    sim.omega()
+}
+
+/// At 60 Hz the step is stiff (ω dt ≈ 4), so its load is the implicit one,
+/// not F dt / m; the object held still at θ still feels M(θ): the torque
+/// that holds it, found through Rapier's step, is −M(θ) across ex1's range.
+///
+/// A step from rest gives Δω linear in the user's torque T (the implicit
+/// solve's matrix does not depend on T): two worlds walked in lockstep, one
+/// with T = 0 and one with T = T₁ at the measured θ, give the T* at which
+/// Δω = 0, and the contacts push with −T*. Each world is held at every θ, so
+/// the two keep the same contact state. The path to each θ is the sweep's
+/// (0.002° increments, each one step), so the contacts' rolling is as at
+/// 1e-4 s, and so is the tolerance ([`torque_tolerance`]); the two Δω, each
+/// rounded once to `Real`, add ~1e-7 of the ratio (f32).
+#[test]
+fn ex1_holding_torque_at_sixty_hertz_equals_moment_across_valid_range() {
+    let scene = Scene::preset("ex1").unwrap();
+    let grasp = scene.grasp();
+    let dt = 1.0 / 60.0;
+    let thetas: Vec<f64> = inside_thetas_deg(grasp)
+        .into_iter()
+        .filter(|t| *t >= 0.0)
+        .step_by(4)
+        .collect();
+    let build = || build_world(&scene, &SceneOptions::default().dt(dt)).unwrap();
+    let (mut a, mut b) = (build(), build());
+    hold_and_step(&mut a, 0.0, 0.0);
+    hold_and_step(&mut b, 0.0, 0.0);
+    assert!(
+        a.soft.omega_max() * dt > 2.0,
+        "stiff: ω = {}",
+        a.soft.omega_max()
+    );
+    let scale = thetas
+        .iter()
+        .map(|t| grasp.moment(t.to_radians()).unwrap().abs())
+        .fold(0.0, f64::max);
+    let t1 = 1e-3 * scale;
+    let (mut at, mut worst) = (0.0f64, 0.0f64);
+    for &target in &thetas {
+        let steps = ((target - at) / SWEEP_INCREMENT_DEG).ceil().max(1.0) as usize;
+        for k in 1..steps {
+            let th = (at + (target - at) * k as f64 / steps as f64).to_radians();
+            hold_and_step(&mut a, th, 0.0);
+            hold_and_step(&mut b, th, 0.0);
+        }
+        at = target;
+        let th = target.to_radians();
+        let (w0, w1) = (
+            hold_and_step(&mut a, th, 0.0),
+            hold_and_step(&mut b, th, t1),
+        );
+        let held_nmm = t1 * w0 / (w1 - w0) * 1000.0;
+        let m = grasp.moment(th).unwrap();
+        worst = worst.max((held_nmm - m).abs() / scale);
+    }
+    eprintln!("ex1 at 60 Hz: holding torque max error {worst:.3e} of max|M| = {scale:.1} N·mm");
+    assert!(
+        worst <= torque_tolerance(),
+        "max |holding − M| / max|M| = {worst:e} > {:e}",
+        torque_tolerance()
+    );
 }

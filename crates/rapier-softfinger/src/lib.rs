@@ -51,7 +51,8 @@
 //!
 //! Before [`PhysicsPipeline::step`](rapier::pipeline::PhysicsPipeline::step)
 //! the plugin adds its force with `add_force_at_point` (the finger body gets
-//! the opposite force when it is dynamic); after the step it restores each
+//! the opposite force when it is dynamic; a stiff step hands its load over
+//! as described under [Stiff steps](#stiff-steps)); after the step it restores each
 //! body's user force and torque to what the user had set, bit for bit. A
 //! force added this way changes the velocity by exactly F dt / m over the
 //! step, and Rapier integrates it consistently with gravity in its substeps.
@@ -73,14 +74,50 @@
 //!
 //! The soft contact is stiff: the paper's example 1 rings at about 37 Hz
 //! (ω ≈ 234 rad/s), and an explicit force step diverges once ω dt nears 2.
-//! [`SoftFingerPipeline::step`] and [`SoftFingerPipeline::step_world`]
-//! therefore split a step into k Rapier steps of dt/k when the contacts'
-//! stiffness estimate ([`SoftFingerPipeline::omega_max`]) gives ω dt above
-//! [`Substepping::max_omega_dt`] (0.5 by default). The user's solver substeps
-//! are spread over the k parts, position-based kinematic bodies reach their
-//! targets in equal parts, and events of all parts are reported. At small dt
-//! nothing changes (k = 1). The `softgrasp` workspace's docs/performance.md has the accuracy table
-//! against dt, from 1e-5 s to 1/60 s.
+//! While the contacts' stiffness estimate
+//! ([`SoftFingerPipeline::omega_max`]) gives ω dt at most
+//! [`Substepping::max_omega_dt`] (0.5 by default), a step is the explicit one
+//! above, and the paper's undamped law is followed as it is: a robot at
+//! dt = 1 ms needs nothing else. The `softgrasp` workspace's
+//! docs/performance.md has the accuracy table against dt.
+//!
+//! # Stiff steps
+//!
+//! Above that bound, what a step does is [`StiffSteps`]:
+//!
+//! - [`StiffSteps::Implicit`] (the default), for game rates such as
+//!   dt = 1/60 s: still one Rapier step, with the soft load made linearly
+//!   implicit. The plugin takes J, the derivative of every contact's force
+//!   and torque with respect to the poses of the dynamic bodies it touches,
+//!   by central differences of the law itself, and solves backward Euler,
+//!   (1 − dt² W J) Δv = dt (W G + a_ext) + (1 − α) dt² W J v, over each
+//!   island of bodies that share soft contacts (W the inverse masses, G the
+//!   soft load, a_ext gravity and the user's force, v the velocities, α of
+//!   [`ContactTiming`]). Δv is given to the bodies as a change of velocity
+//!   before Rapier's step, with a force that cancels gravity and the user's
+//!   force over the step, so that Rapier moves them by dt (v + Δv), as
+//!   backward Euler does. This is stable at any dt and dissipates what it
+//!   cannot resolve: the modes with ω dt ≫ 1 are damped within a few steps,
+//!   a held object comes to rest at the law's equilibrium (where it would
+//!   rest at a fine step) and falls asleep with Rapier's sleep settings, and
+//!   a kick's energy is lost rather than gained. It changes the paper's
+//!   undamped dynamics into damped ones at those modes, in the way MuJoCo's
+//!   implicit soft constraints and XPBD's compliance do; the equilibria, the
+//!   static torque M(θ) and the contact reports are the law's. Other bodies
+//!   of the world are stepped once, as without the plugin.
+//! - [`StiffSteps::Split`]: the paper's undamped law kept exact, for a
+//!   research run at a large dt. [`SoftFingerPipeline::step`] and
+//!   [`SoftFingerPipeline::step_world`] split the step into k Rapier steps
+//!   of dt/k with k from [`Substepping`]; the user's solver substeps are
+//!   spread over the parts, position-based kinematic bodies reach their
+//!   targets in equal parts, and events of all parts are reported. Every body
+//!   of the world is then stepped k times.
+//!
+//! A caller that runs the Rapier step itself (bevy_rapier's, say) calls
+//! [`SoftFingerPipeline::begin_step`] with the world's gravity, steps Rapier
+//! once with [`SoftFingerPipeline::hooks`], and calls
+//! [`SoftFingerPipeline::end_step`]: with [`StiffSteps::Implicit`] that is
+//! enough at any dt.
 //!
 //! # Pairs in reach, and how rigid contact is turned off
 //!

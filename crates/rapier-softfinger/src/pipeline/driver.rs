@@ -275,6 +275,7 @@ impl SoftFingerPipeline {
         }
         scratch.loads.loads.clear();
         scratch.loads.wakes.clear();
+        scratch.loads.kicks.clear();
         scratch.additions.clear();
     }
 }
@@ -291,7 +292,8 @@ fn wake_bodies(scratch: &Scratch, islands: &mut IslandManager, bodies: &mut Rigi
 }
 
 /// Adds the soft loads to the bodies' user forces, saving what the user
-/// had set for [`SoftFingerPipeline::end_step`].
+/// had set for [`SoftFingerPipeline::end_step`], and a stiff step's changes
+/// of velocity.
 fn add_loads(scratch: &mut Scratch, bodies: &mut RigidBodySet) {
     scratch.saved.clear();
     for l in &scratch.loads.loads {
@@ -303,5 +305,11 @@ fn add_loads(scratch: &mut Scratch, bodies: &mut RigidBodySet) {
             .push((l.body, b.user_force(), b.user_torque()));
         b.add_force(vr(l.force), false);
         b.add_torque(r(l.torque), false);
+    }
+    for &(h, dv, dw) in &scratch.loads.kicks {
+        if let Some(b) = bodies.get_mut(h) {
+            b.set_linvel(b.linvel() + vr(dv), false);
+            b.set_angvel(b.angvel() + r(dw), false);
+        }
     }
 }

@@ -12,14 +12,19 @@
 //! start, a_ext the acceleration of gravity and of the user's own force, α
 //! the fraction of the step the contacts were evaluated at (see
 //! [`ContactTiming`](super::ContactTiming)) and D = 0 (the finger's radial
-//! damping stays explicit). It then hands Rapier the load that gives this Δv
-//! together with gravity and the user's force: G′ = W⁻¹ (Δv/dt − a_ext).
+//! damping stays explicit). It hands Rapier Δv as a change of the bodies'
+//! velocities before its step, and a force that cancels gravity and the
+//! user's force over the step: Rapier's position update then reads
+//! x′ = x + dt (v + Δv), backward Euler's, whatever its substeps. (As a
+//! force, Δv would reach the positions by (n + 1)/(2n) only, n the solver's
+//! substeps, and a kick could then store more energy in the contacts than it
+//! brought.)
 //!
 //! J is found by central differences of the law itself
 //! (`EvalContext::force_at`), each contact continuing from the state this
 //! step left it in: no stiffness is derived a second time, and whatever the
 //! law does (rolling, the base, the friction cap, a vertex) is in it. At
-//! rest (v = 0, G balancing a_ext) G′ = G: the law's equilibria are the
+//! rest (v = 0, G balancing a_ext) Δv = 0: the law's equilibria are the
 //! step's.
 
 // Frame-carrying names keep the frame letters upper case, as in the evaluation.
@@ -60,8 +65,9 @@ pub(super) struct ImplicitScratch {
     /// The island's matrix and right-hand side.
     a: Vec<f64>,
     b: Vec<f64>,
-    /// Per load: W, v and a_ext, each (x, y, θ).
-    bodies: Vec<[[f64; DOF]; 3]>,
+    /// Per load: W, v, a_ext and the load that cancels gravity and the
+    /// user's force (world units), each (x, y, θ).
+    bodies: Vec<[[f64; DOF]; 4]>,
 }
 
 /// The load index of a frame's body if this step loads it and it is dynamic.
@@ -216,17 +222,17 @@ impl SoftFingerPipeline {
     }
 }
 
-/// W, v and a_ext of every loaded body, in world units.
+/// W, v, a_ext and the cancelling load of every loaded body, in world units.
 fn read_bodies(
     loads: &Loads,
     bodies: &RigidBodySet,
     gravity: Vector,
-    out: &mut Vec<[[f64; DOF]; 3]>,
+    out: &mut Vec<[[f64; DOF]; 4]>,
 ) {
     out.clear();
     for l in &loads.loads {
         let Some(b) = bodies.get(l.body) else {
-            out.push([[0.0; DOF]; 3]);
+            out.push([[0.0; DOF]; 4]);
             continue;
         };
         let mp = b.mass_properties();
@@ -243,7 +249,14 @@ fn read_bodies(
             if w[1] > 0.0 { g.y + w[1] * user.y } else { 0.0 },
             w[2] * f(b.user_torque()),
         ];
-        out.push([w, v, a_ext]);
+        // Rapier's force on the body is user_force + gravity · mass · scale.
+        let weight = v64(gravity) * (f(b.mass()) * f(b.gravity_scale()));
+        let cancel = [
+            -(user.x + weight.x),
+            -(user.y + weight.y),
+            -f(b.user_torque()),
+        ];
+        out.push([w, v, a_ext, cancel]);
     }
 }
 
@@ -291,7 +304,7 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
         b.clear();
         b.resize(m, 0.0);
         for (j, &(_, _, i)) in order[start..end].iter().enumerate() {
-            let [w, _, a_ext] = bodies[i as usize];
+            let [w, _, a_ext, _] = bodies[i as usize];
             let l = &loads.loads[i as usize];
             let g = [l.force.x, l.force.y, l.torque];
             for k in 0..DOF {
@@ -316,18 +329,12 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
         }
         if solve(a, b, m) {
             for (j, &(_, _, i)) in order[start..end].iter().enumerate() {
-                let [w, _, a_ext] = bodies[i as usize];
+                let cancel = bodies[i as usize][3];
                 let l = &mut loads.loads[i as usize];
+                l.force = Vec2::new(cancel[0], cancel[1]);
+                l.torque = cancel[2];
                 let dv = &b[DOF * j..DOF * j + DOF];
-                let load = |k: usize, explicit: f64| {
-                    if w[k] > 0.0 {
-                        (dv[k] / dt - a_ext[k]) / w[k]
-                    } else {
-                        explicit
-                    }
-                };
-                l.force = Vec2::new(load(0, l.force.x), load(1, l.force.y));
-                l.torque = load(2, l.torque);
+                loads.kicks.push((l.body, Vec2::new(dv[0], dv[1]), dv[2]));
             }
         }
         start = end;

@@ -130,6 +130,9 @@ pub(super) struct Loads {
     pub(super) body_stamp: Vec<(u32, u32)>,
     /// Bodies to wake, and whether strongly.
     pub(super) wakes: Vec<(RigidBodyHandle, bool)>,
+    /// A stiff step's changes of velocity before Rapier's step: linear
+    /// \[world units/s\] and angular \[rad/s\].
+    pub(super) kicks: Vec<(RigidBodyHandle, Vec2, f64)>,
 }
 
 /// Reused buffers: no allocation per step once they have grown.
