@@ -53,9 +53,10 @@ enum Command {
     /// torque it gets with M(theta). The object's translation is locked.
     Simulate(SimulateArgs),
     /// Measure the speed figures: M(theta) per evaluation, the parallel sweep
-    /// and atlas, and soft against rigid grasps in Rapier for 1 to 1000
-    /// grasps, beside the CPU and a clock gauge, and say which performance
-    /// targets they meet (progress on standard error).
+    /// and atlas, soft against rigid grasps in Rapier for 1 to 1000 grasps,
+    /// and a soft against a rigid grasp in a 60 Hz game world with 0 and 200
+    /// other bodies, beside the CPU and a clock gauge, and say which
+    /// performance targets they meet (progress on standard error).
     Bench(BenchArgs),
     /// Draw a figure as SVG or PNG: moments, forces, the scene or a release run.
     Plot(PlotArgs),

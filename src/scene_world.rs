@@ -11,7 +11,7 @@
 use crate::units::{f, real};
 use rapier_softfinger::rapier::prelude::*;
 use rapier_softfinger::{
-    ContactTiming, SoftFingerBuilder, SoftFingerError, SoftFingerPipeline, Substepping,
+    ContactTiming, SoftFingerBuilder, SoftFingerError, SoftFingerPipeline, StiffSteps, Substepping,
 };
 use softgrasp_model::hard::STANDARD_GRAVITY;
 use softgrasp_model::{Scene, Vec2};
@@ -39,8 +39,10 @@ pub struct SceneOptions {
     pub slip: bool,
     /// Let the object fall asleep when at rest (default off).
     pub can_sleep: bool,
-    /// Step splitting for stiff contacts (default [`Substepping::default`]).
+    /// The bound above which a step is stiff (default [`Substepping::default`]).
     pub substepping: Substepping,
+    /// What a stiff step does (default [`StiffSteps::Implicit`]).
+    pub stiff_steps: StiffSteps,
 }
 
 impl Default for SceneOptions {
@@ -54,6 +56,7 @@ impl Default for SceneOptions {
             slip: false,
             can_sleep: false,
             substepping: Substepping::default(),
+            stiff_steps: StiffSteps::default(),
         }
     }
 }
@@ -92,6 +95,12 @@ impl SceneOptions {
     /// Sets the step splitting.
     pub fn substepping(mut self, substepping: Substepping) -> Self {
         self.substepping = substepping;
+        self
+    }
+
+    /// What a stiff step does.
+    pub fn stiff_steps(mut self, stiff_steps: StiffSteps) -> Self {
+        self.stiff_steps = stiff_steps;
         self
     }
 
@@ -186,7 +195,8 @@ pub fn build_world(scene: &Scene, options: &SceneOptions) -> Result<SceneWorld, 
     world.bodies[object].recompute_mass_properties_from_colliders(&world.colliders);
     let mut soft = SoftFingerPipeline::new()
         .with_timing(options.timing)
-        .with_substepping(options.substepping);
+        .with_substepping(options.substepping)
+        .with_stiff_steps(options.stiff_steps);
     soft.insert_object(object_collider, &mut world.colliders)?;
     let mut fingers = Vec::with_capacity(scene.contacts.len());
     for c in &scene.contacts {

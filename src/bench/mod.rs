@@ -10,6 +10,10 @@
 //!   soft-finger plugin and with Rapier's own rigid contact between the same
 //!   discs and boxes; same dt and solver settings. The two are timed in turns
 //!   and each figure is the median of several repetitions.
+//! - `game`: the 60 Hz game world ([`GameWorld`]): a ground, resting boxes
+//!   kept awake, and one held box, with soft fingertips and with Rapier's
+//!   rigid discs; wall time per frame, medians of several fresh runs of
+//!   [`GAME_FRAMES`] frames.
 //! - `machine` and `f64_mul_ns`: the CPU (its name and, on x86, its family,
 //!   model and stepping numbers) and the latency of one dependent f64
 //!   multiply, measured in the same run: a shared machine's speed varies
@@ -19,12 +23,14 @@
 //!   whether the figures meet them ([`targets`]). The targets are for
 //!   medians: one run on a shared machine scatters around them.
 
+mod game;
 mod machine;
 mod report;
 mod run;
 mod timing;
 mod world;
 
+pub use game::{GAME_DT, GAME_FRAMES, GameFigures, GameWorld, game_figures};
 pub use machine::{machine, machine_from_cpuinfo};
 pub use report::{
     BenchReport, GraspFigures, MAX_RUNS, Relation, Target, json, median_of, targets, text,

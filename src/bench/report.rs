@@ -1,6 +1,7 @@
 //! The figures of one or several runs, the performance targets they are
 //! held to, and the text and JSON that `softgrasp bench` prints.
 
+use super::game::{GAME_DT, GameFigures};
 use super::timing::median;
 use serde::Serialize;
 
@@ -36,6 +37,8 @@ pub struct BenchReport {
     pub atlas_parallel_speedup: f64,
     /// Soft and rigid step times.
     pub grasps: Vec<GraspFigures>,
+    /// Soft and rigid frame times of the 60 Hz game world.
+    pub game: Vec<GameFigures>,
     /// Time step of the worlds \[s\].
     pub dt_s: f64,
     /// CPU model (with its family, model and stepping numbers where
@@ -93,9 +96,10 @@ pub struct Target {
     pub met: bool,
 }
 
-/// The targets: M(θ) ≤ 50 ns, both parallel speed-ups ≥ 1.8×, and the
-/// soft/rigid step-time ratio ≤ 1.0 at 1 grasp and ≤ 0.6 at 1000 (where the
-/// report has those sizes).
+/// The targets: M(θ) ≤ 50 ns, both parallel speed-ups ≥ 1.8×, the
+/// soft/rigid step-time ratio ≤ 1.0 at 1 grasp and ≤ 0.6 at 1000, and the
+/// game world's soft/rigid frame ratio ≤ 2.0 with no other bodies and ≤ 1.3
+/// with 200 (where the report has those sizes).
 #[must_use]
 pub fn targets(rep: &BenchReport) -> Vec<Target> {
     let target = |figure: String, measured: f64, relation, bound, unit| Target {
@@ -148,6 +152,17 @@ pub fn targets(rep: &BenchReport) -> Vec<Target> {
             ));
         }
     }
+    for (others, bound) in [(0, 2.0), (200, 1.3)] {
+        if let Some(g) = rep.game.iter().find(|g| g.others == others) {
+            t.push(target(
+                format!("60 Hz frame, {others} bodies"),
+                g.ratio,
+                Relation::AtMost,
+                bound,
+                "",
+            ));
+        }
+    }
     t
 }
 
@@ -177,12 +192,33 @@ pub fn median_of(reports: &[BenchReport]) -> Option<BenchReport> {
             }
         })
         .collect();
+    let game = first
+        .game
+        .iter()
+        .map(|g0| {
+            let rows: Vec<&GameFigures> = reports
+                .iter()
+                .filter_map(|r| r.game.iter().find(|g| g.others == g0.others))
+                .collect();
+            let m = |f: fn(&GameFigures) -> f64| median(rows.iter().map(|g| f(g)).collect());
+            GameFigures {
+                others: g0.others,
+                soft_us_per_frame: m(|g| g.soft_us_per_frame),
+                rigid_us_per_frame: m(|g| g.rigid_us_per_frame),
+                ratio: m(|g| g.ratio),
+                soft_awake_us_per_frame: m(|g| g.soft_awake_us_per_frame),
+                rigid_awake_us_per_frame: m(|g| g.rigid_awake_us_per_frame),
+                ratio_awake: m(|g| g.ratio_awake),
+            }
+        })
+        .collect();
     Some(BenchReport {
         moment_ns_per_eval: m(|r| r.moment_ns_per_eval),
         sweep_parallel_speedup: m(|r| r.sweep_parallel_speedup),
         threads: first.threads,
         atlas_parallel_speedup: m(|r| r.atlas_parallel_speedup),
         grasps,
+        game,
         dt_s: first.dt_s,
         machine: first.machine.clone(),
         f64_mul_ns: m(|r| r.f64_mul_ns),
@@ -234,6 +270,24 @@ pub fn text(rep: &BenchReport) -> String {
             g.ratio,
             g.ratio_hooks
         ));
+    }
+    if !rep.game.is_empty() {
+        o.push_str(&format!(
+            "\ngame world, 1 held box  soft [us/frame]  rigid  soft/rigid  held awake: soft  rigid  soft/rigid   (dt = 1/{:.0} s)\n",
+            1.0 / GAME_DT
+        ));
+        for g in &rep.game {
+            o.push_str(&format!(
+                "{:>6} other bodies  {:>15.1}  {:>5.1}  {:>10.3}  {:>16.1}  {:>5.1}  {:>10.3}\n",
+                g.others,
+                g.soft_us_per_frame,
+                g.rigid_us_per_frame,
+                g.ratio,
+                g.soft_awake_us_per_frame,
+                g.rigid_awake_us_per_frame,
+                g.ratio_awake
+            ));
+        }
     }
     if rep.runs > 1 {
         o.push_str(&format!(

@@ -1,6 +1,7 @@
 //! A full bench run: every measurement in turn, and the median of several
 //! runs.
 
+use super::game::game_figures;
 use super::machine::machine;
 use super::report::{BenchReport, GraspFigures, median_of};
 use super::timing::{atlas_speedup, f64_mul_ns, median, moment_ns, sweep_speedup};
@@ -101,6 +102,13 @@ pub fn run_with_progress(quick: bool, progress: &mut dyn FnMut(&str)) -> BenchRe
             grasp_figures(n, dt, quick)
         })
         .collect();
+    let game = [0, 200]
+        .iter()
+        .map(|&others| {
+            progress(&format!("60 Hz game world, {others} other bodies"));
+            game_figures(others, if quick { 3 } else { 5 })
+        })
+        .collect();
     progress("done");
     BenchReport {
         moment_ns_per_eval: moment,
@@ -108,6 +116,7 @@ pub fn run_with_progress(quick: bool, progress: &mut dyn FnMut(&str)) -> BenchRe
         threads,
         atlas_parallel_speedup: atlas,
         grasps,
+        game,
         dt_s: dt,
         machine: machine(),
         f64_mul_ns: mul,

@@ -56,6 +56,38 @@ fn the_soft_and_rigid_bench_worlds_hold_the_same_grasps() {
 }
 
 #[test]
+fn the_game_worlds_hold_their_box_with_the_same_bodies() {
+    // Like with like at 60 Hz: the same bodies and colliders soft and
+    // rigid; the soft world holds its box with both fingertips (and lets
+    // it sleep), the others rest on the ground.
+    let mut soft = GameWorld::new(20, true, false);
+    let mut rigid = GameWorld::new(20, false, false);
+    for _ in 0..GAME_FRAMES {
+        soft.step();
+        rigid.step();
+    }
+    for w in [&soft, &rigid] {
+        assert_eq!(w.world.bodies.len(), 20 + 4);
+        assert_eq!(w.world.colliders.len(), 20 + 4);
+        assert_eq!(w.world.integration_parameters.dt, real(GAME_DT));
+    }
+    assert_eq!(soft.soft.reports().len(), 2);
+    let held = soft.world.bodies[soft.held].translation();
+    assert!(
+        (held - Vector::new(0.0, 0.5)).length() < real(2e-3),
+        "{held:?}"
+    );
+    assert!(soft.world.bodies[soft.held].is_sleeping());
+    let awake = soft
+        .world
+        .bodies
+        .iter()
+        .filter(|(_, b)| b.is_dynamic() && !b.is_sleeping())
+        .count();
+    assert_eq!(awake, 20, "the others are kept awake");
+}
+
+#[test]
 fn bench_json_names_the_public_fields() {
     let rep = BenchReport {
         moment_ns_per_eval: 40.0,
@@ -69,6 +101,15 @@ fn bench_json_names_the_public_fields() {
             ratio: 0.5,
             soft_hooks_us_per_step: 1.5,
             ratio_hooks: 0.75,
+        }],
+        game: vec![GameFigures {
+            others: 200,
+            soft_us_per_frame: 70.0,
+            rigid_us_per_frame: 60.0,
+            ratio: 1.2,
+            soft_awake_us_per_frame: 80.0,
+            rigid_awake_us_per_frame: 60.0,
+            ratio_awake: 1.3,
         }],
         dt_s: 1e-3,
         machine: "m".into(),
@@ -97,6 +138,16 @@ fn bench_json_names_the_public_fields() {
         assert!(v.get(key).is_some(), "{key} missing");
     }
     assert!(g.get("ratio_hooks").is_some());
+    let game = &v["game"][0];
+    for key in [
+        "others",
+        "soft_us_per_frame",
+        "rigid_us_per_frame",
+        "ratio",
+        "ratio_awake",
+    ] {
+        assert!(game.get(key).is_some(), "game[0].{key} missing");
+    }
     // The printed JSON: the same fields beside the runs and the targets.
     let printed: serde_json::Value = serde_json::from_str(&json(&rep)).expect("bench JSON parses");
     for key in ["moment_ns_per_eval", "grasps", "machine", "runs"] {
@@ -109,11 +160,14 @@ fn bench_json_names_the_public_fields() {
     assert_eq!(t["bound"], 50.0);
     assert_eq!(t["unit"], "ns");
     assert_eq!(t["met"], true);
-    assert_eq!(printed["targets"].as_array().map(Vec::len), Some(4));
+    // M(θ), the two speed-ups, one grasp size and the game world at 200.
+    assert_eq!(printed["targets"].as_array().map(Vec::len), Some(5));
+    assert_eq!(printed["targets"][4]["figure"], "60 Hz frame, 200 bodies");
+    assert_eq!(printed["targets"][4]["met"], true);
 }
 
 /// A report whose every figure is `x` (the ratios too), with grasp
-/// sizes `ns`.
+/// sizes `ns` and the game world with 0 and 200 other bodies.
 fn report_of(x: f64, ns: &[usize]) -> BenchReport {
     BenchReport {
         moment_ns_per_eval: x,
@@ -129,6 +183,18 @@ fn report_of(x: f64, ns: &[usize]) -> BenchReport {
                 ratio: x,
                 soft_hooks_us_per_step: x,
                 ratio_hooks: x,
+            })
+            .collect(),
+        game: [0, 200]
+            .iter()
+            .map(|&others| GameFigures {
+                others,
+                soft_us_per_frame: x,
+                rigid_us_per_frame: x,
+                ratio: x,
+                soft_awake_us_per_frame: x,
+                rigid_awake_us_per_frame: x,
+                ratio_awake: x,
             })
             .collect(),
         dt_s: 1e-3,
@@ -176,6 +242,8 @@ fn the_targets_say_which_figures_meet_them() {
     rep.grasps[0].ratio = 1.0; // n = 1, at its bound: met
     rep.grasps[1].ratio = 5.0; // n = 10 has no target
     rep.grasps[2].ratio = 0.61; // n = 1000, above 0.6: not met
+    rep.game[0].ratio = 2.0; // no other bodies, at its bound: met
+    rep.game[1].ratio = 1.31; // 200 others, above 1.3: not met
     let t = targets(&rep);
     let got: Vec<(&str, f64, bool)> = t
         .iter()
@@ -189,6 +257,8 @@ fn the_targets_say_which_figures_meet_them() {
             ("atlas grid, 2 threads", 1.8, false),
             ("soft/rigid, 1 grasp", 1.0, true),
             ("soft/rigid, 1000 grasps", 0.6, false),
+            ("60 Hz frame, 0 bodies", 2.0, true),
+            ("60 Hz frame, 200 bodies", 1.3, false),
         ]
     );
     assert_eq!(t[0].relation, Relation::AtMost);
@@ -200,6 +270,7 @@ fn the_targets_say_which_figures_meet_them() {
     // Without the sizes, without their targets.
     let mut one = report_of(0.0, &[10]);
     one.threads = 1;
+    one.game.clear();
     let t = targets(&one);
     assert_eq!(t.len(), 3);
     assert_eq!(t[1].figure, "parallel sweep, 1 thread");
@@ -218,6 +289,8 @@ fn the_targets_say_which_figures_meet_them() {
     assert!(line("M(theta), two contacts").ends_with("50.0 ns  <= 50 ns   met"));
     assert!(line("parallel sweep").ends_with("1.79x  >= 1.8x    not met"));
     assert!(line("soft/rigid, 1000 grasps").ends_with("0.610  <= 0.6     not met"));
+    assert!(line("60 Hz frame, 200 bodies").ends_with("1.310  <= 1.3     not met"));
+    assert!(shown.contains("game world, 1 held box"), "{shown}");
     rep.runs = 9;
     assert!(text(&rep).contains("targets (each figure the median of 9 runs):"));
 }

@@ -322,9 +322,11 @@ fn the_implicit_load_of_an_island_with_dynamic_fingers_changes_no_momentum() {
         let after = momentum(w);
         let stiff = g.soft.omega_max() * SIXTY_HZ > 0.5;
         if stiff && g.soft.reports().len() == 2 {
-            // Each body's new velocity is its f32 rounding: half an ulp of
-            // |v| each, so u Σ m |v| bounds the sum's error.
-            let bound = unit_roundoff() * (before.2 + after.2);
+            // Each body's new velocity is rounded once to `Real`: u Σ m |v|.
+            // The f64 elimination of the 9 × 9 system adds its own rounding,
+            // a few u₆₄ of the momenta times its pivot growth (measured: 1.2e-15
+            // of them in the f64 build); 64 u₆₄ bounds it.
+            let bound = (unit_roundoff() + 32.0 * f64::EPSILON) * (before.2 + after.2);
             assert!(
                 (after.0 - before.0).abs() <= bound && (after.1 - before.1).abs() <= bound,
                 "frame {frame}: momentum {after:?} from {before:?}"
