@@ -10,7 +10,7 @@ mod support;
 use softgrasp::scene_world::{SceneOptions, SceneWorld, build_world};
 use softgrasp::simulate::{SWEEP_INCREMENT_DEG, SweepPoint, quasi_static_sweep};
 use softgrasp_model::{Grasp, Regime, Scene};
-use support::{engine_is_f64, real_epsilon};
+use support::{engine_is_f64, real, real_epsilon};
 
 /// Step of the quasi-static measurement [s]. Each measurement holds the object
 /// at rest and steps once, so dt only scales Δω and cancels in I Δω / dt.
@@ -170,10 +170,10 @@ fn beyond_range_end_lost_contact_gives_no_force() {
 fn hold_and_step(sim: &mut SceneWorld, theta: f64, torque: f64) -> f64 {
     use rapier_softfinger::rapier::prelude::*;
     let b = &mut sim.world.bodies[sim.object];
-    b.set_position(Pose::new(Vector::ZERO, theta as Real), true);
+    b.set_position(Pose::new(Vector::ZERO, real(theta)), true);
     b.set_angvel(0.0, true);
     b.reset_torques(true);
-    b.add_torque(torque as Real, true);
+    b.add_torque(real(torque), true);
     sim.step();
     sim.omega()
 }

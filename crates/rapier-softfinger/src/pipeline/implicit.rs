@@ -42,6 +42,10 @@ use softgrasp_model::Vec2;
 /// Coordinates per body: x, y \[world units\], θ \[rad\].
 const DOF: usize = 3;
 
+/// One loaded body's W, v, a_ext and cancelling load, each (x, y, θ) in
+/// world units.
+type BodyRows = [[f64; DOF]; 4];
+
 /// Step of the central differences, as a fraction of the fingertip radius
 /// (and of the lever, for rotations): small against δ_r and the contact's
 /// curvature, large against the rounding of the poses.
@@ -65,9 +69,14 @@ pub(super) struct ImplicitScratch {
     /// The island's matrix and right-hand side.
     a: Vec<f64>,
     b: Vec<f64>,
+    /// The island's explicit velocity change dt (W G + a_ext), and the
+    /// diagonal stiffness terms of the matrix with their right-hand side's,
+    /// for the guard ([`guarded`]).
+    explicit: Vec<f64>,
+    diagonal: Vec<(f64, f64)>,
     /// Per load: W, v, a_ext and the load that cancels gravity and the
     /// user's force (world units), each (x, y, θ).
-    bodies: Vec<[[f64; DOF]; 4]>,
+    bodies: Vec<BodyRows>,
 }
 
 /// The load index of a frame's body if this step loads it and it is dynamic.
@@ -227,7 +236,7 @@ fn read_bodies(
     loads: &Loads,
     bodies: &RigidBodySet,
     gravity: Vector,
-    out: &mut Vec<[[f64; DOF]; 4]>,
+    out: &mut Vec<BodyRows>,
 ) {
     out.clear();
     for l in &loads.loads {
@@ -271,6 +280,8 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
         place,
         a,
         b,
+        explicit,
+        diagonal,
         bodies,
     } = work;
     let body_index = |i: usize| loads.loads[i].body.0.into_raw_parts().0;
@@ -303,6 +314,8 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
         a.resize(m * m, 0.0);
         b.clear();
         b.resize(m, 0.0);
+        diagonal.clear();
+        diagonal.resize(m, (1.0, 0.0));
         for (j, &(_, _, i)) in order[start..end].iter().enumerate() {
             let [w, _, a_ext, _] = bodies[i as usize];
             let l = &loads.loads[i as usize];
@@ -324,10 +337,23 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
                     let wj = w[k] * d[k * DOF + c];
                     a[(DOF * jr + k) * m + DOF * jc + c] -= dt * dt * wj;
                     b[DOF * jr + k] += lag * dt * dt * wj * v[c];
+                    if jr == jc && k == c {
+                        let e = &mut diagonal[DOF * jr + k];
+                        e.0 -= dt * dt * wj;
+                        e.1 += lag * dt * dt * wj * v[c];
+                    }
                 }
             }
         }
-        if solve(a, b, m) {
+        explicit.clear();
+        for &(_, _, i) in &order[start..end] {
+            let [w, _, a_ext, _] = bodies[i as usize];
+            let l = &loads.loads[i as usize];
+            let g = [l.force.x, l.force.y, l.torque];
+            explicit.extend((0..DOF).map(|k| dt * (w[k] * g[k] + a_ext[k])));
+        }
+        let members = &order[start..end];
+        if solve(a, b, m) && guarded(b, explicit, diagonal, members, bodies) {
             for (j, &(_, _, i)) in order[start..end].iter().enumerate() {
                 let cancel = bodies[i as usize][3];
                 let l = &mut loads.loads[i as usize];
@@ -339,6 +365,44 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
         }
         start = end;
     }
+}
+
+/// Keeps the island's velocity change `dv` if it gives no more kinetic
+/// energy than four times the explicit one would (‖v + dv‖²_M against
+/// ‖v + dt (W G + a_ext)‖²_M): for a grasp whose linearised stiffness is
+/// positive, backward Euler's never does. A contact driven far past its
+/// linearisation within the step (a finger centre crossing into the object,
+/// a contact swept past its fingertip's base) can make the solve nearly
+/// singular and its dv huge; `dv` then becomes the diagonal solve of each
+/// coordinate's own positive stiffness alone, which is always dissipative.
+/// Returns false only where nothing is finite.
+fn guarded(
+    dv: &mut [f64],
+    explicit: &[f64],
+    diagonal: &[(f64, f64)],
+    members: &[(u32, u32, u32)],
+    bodies: &[BodyRows],
+) -> bool {
+    let (mut implicit_e, mut explicit_e) = (0.0, 0.0);
+    for (j, &(_, _, i)) in members.iter().enumerate() {
+        let [w, v, _, _] = bodies[i as usize];
+        for k in 0..DOF {
+            if w[k] > 0.0 {
+                let (a, b) = (v[k] + dv[DOF * j + k], v[k] + explicit[DOF * j + k]);
+                implicit_e += a * a / w[k];
+                explicit_e += b * b / w[k];
+            }
+        }
+    }
+    if implicit_e <= 4.0 * explicit_e {
+        return true;
+    }
+    for (x, (&e, &(a, b))) in dv.iter_mut().zip(explicit.iter().zip(diagonal)) {
+        // a = 1 + dt² W K and b = −(1 − α) dt² W K v on the diagonal: kept
+        // where the stiffness K is positive (a > 1), dropped where not.
+        *x = if a > 1.0 { (e + b) / a } else { e };
+    }
+    dv.iter().all(|x| x.is_finite())
 }
 
 /// Solves a x = b in place (b becomes x) by Gaussian elimination with
@@ -377,4 +441,41 @@ fn solve(a: &mut [f64], b: &mut [f64], m: usize) -> bool {
         b[col] = x / a[col * m + col];
     }
     b.iter().all(|x| x.is_finite())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One body of mass 2 kg and inertia 0.5 kg·m² at rest.
+    fn one_body() -> ([(u32, u32, u32); 1], [BodyRows; 1]) {
+        (
+            [(0, 0, 0)],
+            [[[0.5, 0.5, 2.0], [0.0; DOF], [0.0; DOF], [0.0; DOF]]],
+        )
+    }
+
+    #[test]
+    fn a_velocity_change_within_the_explicit_energy_is_kept() {
+        let (members, bodies) = one_body();
+        let explicit = [0.3, -0.2, 0.1];
+        let diagonal = [(5.0, 0.0); DOF];
+        // Backward Euler's, smaller than the explicit one: kept as it is.
+        let mut dv = [0.1, -0.05, 0.02];
+        assert!(guarded(&mut dv, &explicit, &diagonal, &members, &bodies));
+        assert_eq!(dv, [0.1, -0.05, 0.02]);
+    }
+
+    #[test]
+    fn a_velocity_change_beyond_four_times_the_explicit_energy_falls_back_to_the_diagonal() {
+        let (members, bodies) = one_body();
+        let explicit = [0.3, -0.2, 0.1];
+        // Positive stiffness on x and θ (a > 1), negative on y (a < 1).
+        let diagonal = [(4.0, -0.2), (0.5, 0.1), (2.0, 0.0)];
+        // A nearly singular solve's answer: far more energy than explicit.
+        let mut dv = [30.0, 0.0, 0.0];
+        assert!(guarded(&mut dv, &explicit, &diagonal, &members, &bodies));
+        // (e + b) / a where the stiffness is positive, e where it is not.
+        assert_eq!(dv, [(0.3 - 0.2) / 4.0, -0.2, 0.1 / 2.0]);
+    }
 }

@@ -337,6 +337,65 @@ fn random_worlds_stay_finite_and_account_for_every_contact() {
     }
 }
 
+/// The random worlds at a game's 60 Hz, where most steps are stiff and the
+/// soft load is implicit: every step finite, and objects inside the walls as
+/// at any dt. The energy of the cases where nothing but kicks puts any in (no
+/// kinematic or blinking finger; half the cases are made so) is followed and
+/// reported, not held to a bound: the law's shear near a fingertip's base is
+/// not conservative, and fingers placed inside objects or aimed at their
+/// base put in what no budget of the case's own counts.
+#[test]
+fn random_worlds_at_sixty_hertz_stay_finite_and_inside() {
+    let cases = env_usize("SOFTFINGER_HOSTILE_CASES", 24);
+    let steps = steps();
+    let config = ProptestConfig {
+        cases: cases as u32,
+        max_shrink_iters: 256,
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(
+            "tests/hostile_worlds.proptest-regressions",
+        ))),
+        ..ProptestConfig::default()
+    };
+    let total = std::cell::Cell::new(Coverage::default());
+    let mut runner = proptest::test_runner::TestRunner::new(config);
+    let sixty = (case(), any::<bool>()).prop_map(|(c, quiet)| {
+        let mut c = Case {
+            dt: 1.0 / 60.0,
+            ..c
+        };
+        if quiet {
+            for f in &mut c.fingers {
+                f.blink = None;
+                if matches!(f.motion, Motion::Kinematic { .. }) {
+                    f.motion = Motion::Fixed;
+                }
+            }
+        }
+        c
+    });
+    let result = runner.run(&sixty, |c| {
+        let seen = run_case(&c, steps, 16);
+        let mut t = total.get();
+        t.add(seen);
+        total.set(t);
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{e}");
+    }
+    let t = total.get();
+    eprintln!("{cases} hostile worlds of {steps} steps at 60 Hz: {t:?}");
+    if cases >= 16 {
+        assert!(
+            t.contacts > 0 && t.split_steps > 0 && t.energy_cases > 0,
+            "{t:?}"
+        );
+        // As at any dt (see the random worlds above): one object-step in
+        // 10 000 outside tells a launched object from the walls' soft give.
+        assert!(t.outside * 10_000 <= t.object_steps, "{t:?}");
+    }
+}
+
 /// A fixed mix the random cases may miss, at 60 Hz: five fingers on one spinning hull, one
 /// inside it, one on a vertex, two aimed at their bases, one dynamic; slip and damping on.
 #[test]

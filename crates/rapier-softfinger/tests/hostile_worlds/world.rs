@@ -416,7 +416,37 @@ pub(super) struct Coverage {
     /// the shear law was held only 1e-3 rad inside the base.
     pub(super) object_steps: usize,
     pub(super) outside: usize,
+    /// Cases whose energy was followed (no kinematic or blinking finger puts
+    /// energy in), and those whose energy grew past what their start and
+    /// kicks gave them (see [`energy`]).
+    pub(super) energy_cases: usize,
+    pub(super) energy_grew: usize,
+    /// Followed cases that ended with more energy than their start and kicks gave.
+    pub(super) energy_ended_above: usize,
 }
+
+/// The kinetic and gravity energy of every dynamic body \[J\] (the contacts'
+/// own elastic energy is not counted: it is what the first steps release).
+pub(super) fn energy(run: &Run) -> f64 {
+    let g = run.world.gravity;
+    run.world
+        .bodies
+        .iter()
+        .filter(|(_, b)| b.is_dynamic())
+        .map(|(_, b)| {
+            let m = wide(b.mass());
+            let i = wide(b.mass_properties().local_mprops.principal_inertia());
+            let (v, w) = (b.linvel(), wide(b.angvel()));
+            let com = b.center_of_mass();
+            0.5 * m * wide(v.length_squared()) + 0.5 * i * w * w
+                - m * (wide(g.x) * wide(com.x) + wide(g.y) * wide(com.y))
+        })
+        .sum()
+}
+
+/// Steps over which a case's start is taken: its fingers' preload and any
+/// finger placed inside an object release their elastic energy then.
+pub(super) const START_STEPS: usize = 10;
 
 impl Coverage {
     pub(super) fn add(&mut self, o: Coverage) {
@@ -429,6 +459,9 @@ impl Coverage {
         self.split_steps += o.split_steps;
         self.object_steps += o.object_steps;
         self.outside += o.outside;
+        self.energy_cases += o.energy_cases;
+        self.energy_grew += o.energy_grew;
+        self.energy_ended_above += o.energy_ended_above;
     }
 }
 
@@ -440,6 +473,12 @@ pub(super) fn run_case(case: &Case, steps: usize, budget: usize) -> Coverage {
     let mut live = BTreeSet::new();
     let mut seen = Coverage::default();
     let mut work = 0;
+    // Energy is followed where nothing but kicks puts any in.
+    let followed = case
+        .fingers
+        .iter()
+        .all(|f| f.blink.is_none() && !matches!(f.motion, super::Motion::Kinematic { .. }));
+    let (mut reference, mut kicked, mut grew, mut last) = (f64::MIN, 0.0f64, false, 0.0f64);
     for step in 0..steps {
         work += run.soft.substeps_for(case.dt);
         if work > budget * steps {
@@ -459,16 +498,27 @@ pub(super) fn run_case(case: &Case, steps: usize, budget: usize) -> Coverage {
             }
         }
         for k in case.kicks.iter().filter(|k| k.step % steps == step) {
+            let before = energy(&run);
             let h = run.dynamic[k.body % run.dynamic.len()];
             let b = &mut run.world.bodies[h];
             let m = b.mass();
             let inertia = b.mass_properties().local_mprops.principal_inertia();
             b.apply_impulse(v(k.dv.0, k.dv.1) * m, true);
             b.apply_torque_impulse(real(k.dw) * inertia, true);
+            kicked += (energy(&run) - before).max(0.0);
         }
         seen.split_steps += (run.soft.substeps_for(case.dt) > 1) as usize;
         run.soft.step_world(&mut run.world, &(), &());
         seen.outside += check_step(&run, &mut live, step, (step + 1) as f64 * case.dt);
+        if followed {
+            let e = energy(&run);
+            if step < START_STEPS {
+                reference = reference.max(e);
+            } else if e > reference + kicked + 1e-6 * (reference.abs() + kicked) {
+                grew = true;
+            }
+            last = e;
+        }
         seen.object_steps += run.objects.len();
         for c in run.soft.reports() {
             seen.contacts += 1;
@@ -483,5 +533,10 @@ pub(super) fn run_case(case: &Case, steps: usize, budget: usize) -> Coverage {
             }
         }
     }
+    seen.energy_cases += followed as usize;
+    seen.energy_grew += grew as usize;
+    let budget = reference + kicked;
+    seen.energy_ended_above +=
+        (followed && last > budget + 1e-6 * (budget.abs() + kicked)) as usize;
     seen
 }
