@@ -341,3 +341,46 @@ fn the_implicit_load_of_an_island_with_dynamic_fingers_changes_no_momentum() {
     }
     assert!(checked >= 2, "stiff steps with both contacts: {checked}");
 }
+
+#[test]
+fn a_sleeping_held_box_wakes_when_a_finger_moves_or_a_body_hits_it() {
+    let mut g = example_one(SIXTY_HZ, StiffSteps::Implicit);
+    let rest_asleep = |g: &mut TwoFingerBox| {
+        for _ in 0..180 {
+            g.step();
+        }
+        let b = &g.world.bodies[g.object];
+        assert!(b.is_sleeping(), "asleep: v {:?} w {}", b.linvel(), b.angvel());
+        pose(g, g.object)
+    };
+    let first = rest_asleep(&mut g);
+    // A finger moves 1 mm up: the box wakes and follows it.
+    let (right, _) = g.fingers[0];
+    let to = g.world.bodies[right].translation() + v(0.0, 0.001);
+    g.world.bodies[right].set_next_kinematic_translation(to);
+    g.step();
+    assert!(!g.world.bodies[g.object].is_sleeping(), "woken by the finger");
+    let moved = rest_asleep(&mut g);
+    assert!(moved.1 > first.1 + 0.2e-3, "followed the finger up: {first:?} to {moved:?}");
+    // A 63 g ball dropped on it at 0.5 m/s: woken again, and at rest again,
+    // still held (a blow that moves the box by more than its contacts can
+    // roll, a few mm in a frame, drives them past the fingertips' base).
+    let ball = g.world.bodies.insert(
+        RigidBodyBuilder::dynamic()
+            .translation(v(0.0, 0.075))
+            .linvel(v(0.0, -0.5)),
+    );
+    g.world.colliders.insert_with_parent(
+        ColliderBuilder::ball(0.01).density(200.0),
+        ball,
+        &mut g.world.bodies,
+    );
+    let mut woke = false;
+    for _ in 0..60 {
+        g.step();
+        woke |= !g.world.bodies[g.object].is_sleeping();
+    }
+    assert!(woke, "woken by the ball");
+    rest_asleep(&mut g);
+    assert_eq!(g.soft.reports().len(), 2, "held");
+}
