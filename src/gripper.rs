@@ -48,13 +48,34 @@ pub const JAW_MASS: f64 = 0.05;
 pub const PALM_Y: f64 = 0.2;
 /// How far each jaw starts outside contact \[m\].
 pub const OPEN_GAP: f64 = 0.012;
+/// Largest step \[s\]: 1/60 s (a game's 60 Hz), rounded up to the digits
+/// the error message prints, so that 1/60 typed in full or as printed passes.
+pub const DT_MAX_S: f64 = 0.016_666_7;
+/// The game step the demo compares with its fine step \[s\] (60 Hz).
+pub const GAME_DT_S: f64 = 1.0 / 60.0;
+
+/// Checks a step `dt` \[s\] given with `flag`: in (0, [`DT_MAX_S`]].
+pub fn check_dt(flag: &str, dt: f64) -> Result<(), InputError> {
+    if dt.is_finite() && dt > 0.0 && dt <= DT_MAX_S {
+        Ok(())
+    } else {
+        Err(InputError::new(
+            flag,
+            show(dt),
+            format!(
+                "must be in (0, {}] s (at most 1/60 s, 60 Hz)",
+                show(DT_MAX_S)
+            ),
+        ))
+    }
+}
 
 /// The settings of one run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GripperOptions {
     /// Soft fingertips (the plugin) or Rapier's rigid discs.
     pub soft: bool,
-    /// Step \[s\].
+    /// Step \[s\], in (0, [`DT_MAX_S`]].
     pub dt: f64,
     /// Contact height relative to the box's COM \[mm\]; < 0 is below it.
     pub l_mm: f64,
@@ -123,7 +144,7 @@ impl GripperOptions {
                 ))
             }
         };
-        pos("--dt", self.dt, 1e-3, "s")?;
+        check_dt("--dt", self.dt)?;
         pos("--grip", self.grip_n, 100.0, "N")?;
         pos("--lift-mm", self.lift_mm, 500.0, "mm")?;
         pos("--t-close", self.t_close, 10.0, "s")?;
@@ -218,7 +239,15 @@ impl Gripper {
         let palm = world
             .bodies
             .insert(RigidBodyBuilder::kinematic_position_based().translation(v(0.0, PALM_Y)));
-        let mut soft = SoftFingerPipeline::new();
+        // The jaws are dynamic fingers held by joints and motors, which the
+        // implicit stiff step does not see: it solves each jaw as a free
+        // 0.05 kg body, whose effective contact stiffness at ω dt ≫ 1 is only
+        // m/dt² (180 N/m at 60 Hz), so a 5 N motor would push the disc 28 mm
+        // into the box (past its 10 mm radius) and the box would stay on the
+        // ground. Split steps keep the law exact at a game step; below the
+        // stiffness bound (the fine step) the step is the explicit one either
+        // way.
+        let mut soft = SoftFingerPipeline::new().with_stiff_steps(StiffSteps::Split);
         if options.soft {
             soft.insert_object(object_collider, &mut world.colliders)
                 .map_err(|e| InputError::new("gripper", "", e.to_string()))?;
@@ -631,25 +660,59 @@ fn final_swing(series: &[Sample], o: &GripperOptions) -> (f64, f64, Option<f64>)
     (mean, amplitude, period_after_s)
 }
 
-/// θ(t) of the runs on one chart (and the palm rise, for orientation).
+/// A step for a legend: "dt = 0.25 ms (4000 Hz)", "dt = 16.7 ms (60 Hz)";
+/// the rate is given when it is a whole number of Hz.
+#[must_use]
+pub fn dt_label(dt_s: f64) -> String {
+    let trim = |t: String| {
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            t
+        }
+    };
+    let ms = trim(crate::number::sig(dt_s * 1e3, 3));
+    let hz = 1.0 / dt_s;
+    if (hz - hz.round()).abs() < 1e-6 * hz {
+        format!("dt = {ms} ms ({} Hz)", hz.round())
+    } else {
+        format!("dt = {ms} ms")
+    }
+}
+
+/// θ(t) of the runs on one chart (and the impulse, for orientation): solid
+/// at the runs' finest step, dashed at a coarser one, each labelled with
+/// its kind and step.
 pub fn theta_chart_svg(runs: &[&GripperRun]) -> Result<String, PlotError> {
-    let colors = [RGBColor(20, 150, 40), RGBColor(215, 30, 30)];
+    let fine = runs
+        .iter()
+        .map(|r| r.options.dt)
+        .fold(f64::INFINITY, f64::min);
     let mut curves: Vec<Curve> = runs
         .iter()
-        .zip(colors)
-        .map(|(r, color)| Curve {
-            label: format!(
-                "θ, {} [deg]",
-                if r.options.soft {
-                    "soft fingertips"
-                } else {
-                    "rigid discs"
-                }
-            ),
-            color,
-            width: 2,
-            dashed: false,
-            points: r.series.iter().map(|s| (s.t, s.theta_deg)).collect(),
+        .map(|r| {
+            let coarse = r.options.dt > fine;
+            let color = match (r.options.soft, coarse) {
+                (true, false) => RGBColor(20, 150, 40),
+                (false, false) => RGBColor(215, 30, 30),
+                (true, true) => RGBColor(30, 80, 200),
+                (false, true) => RGBColor(235, 135, 0),
+            };
+            Curve {
+                label: format!(
+                    "θ [deg], {}, {}",
+                    if r.options.soft {
+                        "soft fingertips"
+                    } else {
+                        "rigid discs"
+                    },
+                    dt_label(r.options.dt)
+                ),
+                color,
+                width: 2,
+                dashed: coarse,
+                points: r.series.iter().map(|s| (s.t, s.theta_deg)).collect(),
+            }
         })
         .collect();
     if let Some(r) = runs.first() {

@@ -283,7 +283,11 @@ fn gripper_demo_plots_theta_of_both_fingertips_and_writes_frames() {
     ]));
     assert!(text.contains("soft fingertips:") && text.contains("rigid discs"));
     let s = parse(&dir.join("theta.svg"));
-    assert_eq!(s.curves.len(), 2, "theta of the soft and of the rigid run");
+    assert_eq!(
+        s.curves.len(),
+        4,
+        "theta of the soft and of the rigid run, at --dt and at the game step"
+    );
     assert!(s.has_text("t [s]") && s.has_text("θ [deg]"));
     for kind in ["soft", "rigid"] {
         for i in 0..5 {
@@ -332,7 +336,7 @@ fn bad_figure_arguments_exit_2_with_one_line_naming_the_field() {
             "--scene",
         ),
         (vec!["demo", "gripper", "--l-mm=-80"], "--l-mm"),
-        (vec!["demo", "gripper", "--dt", "0.01"], "--dt"),
+        (vec!["demo", "gripper", "--dt", "0.02"], "--dt"),
         (vec!["demo", "gripper", "--grip", "nan"], "--grip"),
     ] {
         let out = softgrasp(&args);

@@ -1,10 +1,13 @@
 //! `softgrasp demo`: the demonstration scenes; `demo gripper` runs the
-//! gripper with soft fingertips and with rigid discs and compares them.
+//! gripper with soft fingertips and with rigid discs, at a fine step and at
+//! a game step, and compares them.
 
 use super::common::plot_error;
 use crate::chart::PlotError;
 use crate::error::CliError;
-use crate::gripper::{GripperOptions, GripperRun, run_gripper, theta_chart_svg};
+use crate::gripper::{
+    GAME_DT_S, GripperOptions, GripperRun, check_dt, dt_label, run_gripper, theta_chart_svg,
+};
 use crate::number::{cell, sig};
 use crate::output::write_file;
 use clap::{Args, ValueEnum};
@@ -25,7 +28,8 @@ pub(crate) struct DemoArgs {
     /// The demonstration to run.
     #[arg(value_enum)]
     name: DemoName,
-    /// Directory for theta.svg, theta.csv and the frames (created if missing).
+    /// Directory for theta.svg, theta.csv, theta_game.csv and the frames
+    /// (created if missing).
     #[arg(long, value_name = "DIR", default_value = "out/gripper")]
     out: PathBuf,
     /// Contact height relative to the box's COM \[mm\]; negative is below.
@@ -50,7 +54,9 @@ pub(crate) struct DemoArgs {
         allow_hyphen_values = true
     )]
     impulse: f64,
-    /// Time step \[s\] (the soft contact rings at ~40 Hz).
+    /// Fine time step \[s\], in (0, 0.0166667] (up to 1/60 s); the soft
+    /// contact rings at ~40 Hz, which 0.25 ms resolves. theta.csv, the frames
+    /// and the table are of this step.
     #[arg(
         long,
         value_name = "S",
@@ -58,6 +64,11 @@ pub(crate) struct DemoArgs {
         allow_hyphen_values = true
     )]
     dt: f64,
+    /// Game-rate time step \[s\], in (0, 0.0166667], by default 1/60 s (60
+    /// Hz): both fingertips are run at it too, drawn dashed in theta.svg
+    /// beside the fine step's runs, and written to theta_game.csv.
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    game_dt: Option<f64>,
     /// Time observed after the impulse \[s\].
     #[arg(
         long,
@@ -82,6 +93,8 @@ pub(crate) fn run(a: &DemoArgs) -> Result<String, CliError> {
         ..GripperOptions::default()
     };
     base.validate()?;
+    let game_dt = a.game_dt.unwrap_or(GAME_DT_S);
+    check_dt("--game-dt", game_dt)?;
     let kick = base.t_kick();
     let frames = [0.0, base.t_close, kick - 0.01, kick + 0.05, base.duration()];
     let io = |e: PlotError| plot_error(e, &a.out);
@@ -94,7 +107,20 @@ pub(crate) fn run(a: &DemoArgs) -> Result<String, CliError> {
         &frames,
     )
     .map_err(io)?;
-    write_outputs(&a.out, &soft, &rigid)?;
+    let game = GripperOptions {
+        dt: game_dt,
+        ..base
+    };
+    let soft_game = run_gripper(game, &[]).map_err(io)?;
+    let rigid_game = run_gripper(
+        GripperOptions {
+            soft: false,
+            ..game
+        },
+        &[],
+    )
+    .map_err(io)?;
+    write_outputs(&a.out, [&soft, &rigid], [&soft_game, &rigid_game])?;
     let mut text = comparison(a, &base, &soft, &rigid);
     let _ = writeln!(
         text,
@@ -106,16 +132,32 @@ pub(crate) fn run(a: &DemoArgs) -> Result<String, CliError> {
             .collect::<Vec<_>>()
             .join(", ")
     );
+    text.push_str(&game_comparison(&soft, &soft_game, &rigid_game));
+    let _ = writeln!(
+        text,
+        "wrote {}/theta_game.csv (the runs at {}); theta.svg has both steps",
+        a.out.display(),
+        dt_label(game_dt)
+    );
     Ok(text)
 }
 
-/// theta.svg, theta.csv and each run's frames in `dir`.
-fn write_outputs(dir: &Path, soft: &GripperRun, rigid: &GripperRun) -> Result<(), CliError> {
+/// theta.svg (all four runs), theta.csv (soft and rigid at the fine step),
+/// theta_game.csv (at the game step) and the fine runs' frames in `dir`.
+fn write_outputs(
+    dir: &Path,
+    [soft, rigid]: [&GripperRun; 2],
+    [soft_game, rigid_game]: [&GripperRun; 2],
+) -> Result<(), CliError> {
     write_file(
         &dir.join("theta.svg"),
-        &theta_chart_svg(&[soft, rigid]).map_err(|e| plot_error(e, dir))?,
+        &theta_chart_svg(&[soft, rigid, soft_game, rigid_game]).map_err(|e| plot_error(e, dir))?,
     )?;
     write_file(&dir.join("theta.csv"), &series_csv(soft, rigid))?;
+    write_file(
+        &dir.join("theta_game.csv"),
+        &series_csv(soft_game, rigid_game),
+    )?;
     for (run, kind) in [(soft, "soft"), (rigid, "rigid")] {
         for (i, (_, svg)) in run.frames.iter().enumerate() {
             write_file(&dir.join(format!("frame_{kind}_{i}.svg")), svg)?;
@@ -157,6 +199,37 @@ fn comparison(
     at.extend((1..=10).map(|k| kick + 0.004 * f64::from(k)));
     at.extend([kick + 0.1, kick + 0.2, base.duration()]);
     let _ = writeln!(text, "\n{}", theta_table(&[soft, rigid], &at));
+    text
+}
+
+/// The runs at the game step: their summaries, and the soft run's numbers
+/// beside those of the soft run at the fine step.
+fn game_comparison(soft: &GripperRun, soft_game: &GripperRun, rigid_game: &GripperRun) -> String {
+    let mut text = String::new();
+    let _ = writeln!(
+        text,
+        "\nat the game step, {} (fine step {}):",
+        dt_label(soft_game.options.dt),
+        dt_label(soft.options.dt)
+    );
+    let _ = writeln!(text, "{}", summary(soft_game));
+    let _ = writeln!(text, "{}", summary(rigid_game));
+    let _ = writeln!(
+        text,
+        "soft fingertips, game step against fine step: theta before the impulse {} vs {} deg, box raised {} vs {} mm; max |theta| after it {} vs {} deg; over the last 0.2 s theta = {} +/- {} vs {} +/- {} deg; raised {} vs {} mm at the end",
+        sig(soft_game.theta_before_deg, 3),
+        sig(soft.theta_before_deg, 3),
+        sig(soft_game.rise_before_mm, 4),
+        sig(soft.rise_before_mm, 4),
+        sig(soft_game.max_theta_after_deg, 3),
+        sig(soft.max_theta_after_deg, 3),
+        sig(soft_game.theta_mean_end_deg, 3),
+        sig(soft_game.amplitude_end_deg, 3),
+        sig(soft.theta_mean_end_deg, 3),
+        sig(soft.amplitude_end_deg, 3),
+        sig(soft_game.rise_end_mm, 4),
+        sig(soft.rise_end_mm, 4),
+    );
     text
 }
 

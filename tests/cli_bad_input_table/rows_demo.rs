@@ -21,13 +21,13 @@ pub(super) fn rows() -> Vec<Row> {
             "demo --dt 0",
             &["demo", "gripper", "--dt", "0"],
             "--dt",
-            "error: --dt = 0: must be in (0, 0.001] s",
+            "error: --dt = 0: must be in (0, 0.0166667] s (at most 1/60 s, 60 Hz)",
         ),
         cli(
             "demo --dt negative",
             &["demo", "gripper", "--dt", "-1"],
             "--dt",
-            "error: --dt = -1: must be in (0, 0.001] s",
+            "error: --dt = -1: must be in (0, 0.0166667] s (at most 1/60 s, 60 Hz)",
         ),
         cli(
             "demo --mu negative",

@@ -231,5 +231,24 @@ pub(super) fn rows() -> Vec<Row> {
             field: "--scene",
             message: "error: --scene = {FILE}: has fingertips of different radii; give the measured one with --radius MM",
         },
+        // --- demo gripper: the step's bounds, up to a game's 60 Hz.
+        cli(
+            "demo --dt NaN",
+            &["demo", "gripper", "--dt", "nan"],
+            "--dt",
+            "error: --dt = NaN: must be in (0, 0.0166667] s (at most 1/60 s, 60 Hz)",
+        ),
+        cli(
+            "demo --dt above 1/60 s",
+            &["demo", "gripper", "--dt", "0.02"],
+            "--dt",
+            "error: --dt = 0.02: must be in (0, 0.0166667] s (at most 1/60 s, 60 Hz)",
+        ),
+        cli(
+            "demo --game-dt 0",
+            &["demo", "gripper", "--game-dt", "0"],
+            "--game-dt",
+            "error: --game-dt = 0: must be in (0, 0.0166667] s (at most 1/60 s, 60 Hz)",
+        ),
     ]
 }
