@@ -240,14 +240,11 @@ impl Gripper {
             .bodies
             .insert(RigidBodyBuilder::kinematic_position_based().translation(v(0.0, PALM_Y)));
         // The jaws are dynamic fingers held by joints and motors, which the
-        // implicit stiff step does not see: it solves each jaw as a free
-        // 0.05 kg body, whose effective contact stiffness at ω dt ≫ 1 is only
-        // m/dt² (180 N/m at 60 Hz), so a 5 N motor would push the disc 28 mm
-        // into the box (past its 10 mm radius) and the box would stay on the
-        // ground. Split steps keep the law exact at a game step; below the
-        // stiffness bound (the fine step) the step is the explicit one either
-        // way.
-        let mut soft = SoftFingerPipeline::new().with_stiff_steps(StiffSteps::Split);
+        // implicit stiff step cannot see (it would solve each jaw as a free
+        // 0.05 kg body); the plugin's default splits the stiff steps of a
+        // world with a jointed finger instead, which keeps the law exact at a
+        // game step.
+        let mut soft = SoftFingerPipeline::new();
         if options.soft {
             soft.insert_object(object_collider, &mut world.colliders)
                 .map_err(|e| InputError::new("gripper", "", e.to_string()))?;

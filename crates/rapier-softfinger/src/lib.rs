@@ -108,13 +108,16 @@
 //!
 //!   The solve treats every dynamic body in soft contact as free: it knows
 //!   nothing of Rapier's joints. A dynamic finger on a joint (a gripper's jaw
-//!   on a prismatic joint with a motor, say) is then given a velocity that
+//!   on a prismatic joint with a motor, say) would be given a velocity that
 //!   the joint takes back within the same step, and the object it presses on
-//!   feels the contact as if held by a free jaw of the jaw's mass: at 60 Hz a
-//!   0.05 kg jaw gives an effective stiffness of m/dt² ≈ 180 N/m, and the
-//!   grasp slips. Drive such fingers as kinematic bodies (set each jaw's next
-//!   pose), or use [`StiffSteps::Split`] for them (the `softgrasp demo
-//!   gripper` rig does).
+//!   would feel the contact as if held by a free jaw of the jaw's mass (at
+//!   60 Hz a 0.05 kg jaw gives an effective stiffness of m/dt² ≈ 180 N/m,
+//!   and the grasp slips). [`SoftFingerPipeline::step`] and
+//!   [`SoftFingerPipeline::step_world`], which see the joints, therefore
+//!   split the stiff steps of a world where a finger is on a dynamic body
+//!   with a joint, as [`StiffSteps::Split`] does. A caller of
+//!   [`SoftFingerPipeline::begin_step`] should drive such fingers as
+//!   kinematic bodies (set each jaw's next pose) at a game's step.
 //! - [`StiffSteps::Split`]: the paper's undamped law kept exact, for a
 //!   research run at a large dt. [`SoftFingerPipeline::step`] and
 //!   [`SoftFingerPipeline::step_world`] split the step into k Rapier steps

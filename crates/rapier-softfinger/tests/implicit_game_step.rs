@@ -350,7 +350,12 @@ fn a_sleeping_held_box_wakes_when_a_finger_moves_or_a_body_hits_it() {
             g.step();
         }
         let b = &g.world.bodies[g.object];
-        assert!(b.is_sleeping(), "asleep: v {:?} w {}", b.linvel(), b.angvel());
+        assert!(
+            b.is_sleeping(),
+            "asleep: v {:?} w {}",
+            b.linvel(),
+            b.angvel()
+        );
         pose(g, g.object)
     };
     let first = rest_asleep(&mut g);
@@ -359,9 +364,15 @@ fn a_sleeping_held_box_wakes_when_a_finger_moves_or_a_body_hits_it() {
     let to = g.world.bodies[right].translation() + v(0.0, 0.001);
     g.world.bodies[right].set_next_kinematic_translation(to);
     g.step();
-    assert!(!g.world.bodies[g.object].is_sleeping(), "woken by the finger");
+    assert!(
+        !g.world.bodies[g.object].is_sleeping(),
+        "woken by the finger"
+    );
     let moved = rest_asleep(&mut g);
-    assert!(moved.1 > first.1 + 0.2e-3, "followed the finger up: {first:?} to {moved:?}");
+    assert!(
+        moved.1 > first.1 + 0.2e-3,
+        "followed the finger up: {first:?} to {moved:?}"
+    );
     // A 63 g ball dropped on it at 0.5 m/s: woken again, and at rest again,
     // still held (a blow that moves the box by more than its contacts can
     // roll, a few mm in a frame, drives them past the fingertips' base).
@@ -383,4 +394,54 @@ fn a_sleeping_held_box_wakes_when_a_finger_moves_or_a_body_hits_it() {
     assert!(woke, "woken by the ball");
     rest_asleep(&mut g);
     assert_eq!(g.soft.reports().len(), 2, "held");
+}
+
+#[test]
+fn a_world_whose_finger_is_on_a_joint_splits_its_stiff_steps() {
+    // Dynamic jaws on prismatic joints of a fixed palm, pressed by force-
+    // capped motors: the implicit load would solve each jaw as a free body,
+    // which its joint then holds back, so the default splits such a world's
+    // stiff steps: the same bits as StiffSteps::Split.
+    let build = |stiff: StiffSteps| {
+        let mut g = TwoFingerBox::paper()
+            .half_extents(0.05, 0.06)
+            .density(25.0)
+            .press(0.002)
+            .finger_y(0.03)
+            .gravity(v(0.0, -9.81))
+            .dt(real(SIXTY_HZ))
+            .finger_body(RigidBodyBuilder::dynamic().additional_mass(0.05))
+            .build();
+        g.soft = g.soft.clone().with_stiff_steps(stiff);
+        let palm = g.world.bodies.insert(RigidBodyBuilder::fixed());
+        for (i, side) in [(0usize, 1.0f64), (1, -1.0)] {
+            let (jaw, _) = g.fingers[i];
+            let anchor = g.world.bodies[jaw].translation();
+            let joint = PrismaticJointBuilder::new(Vector::X)
+                .local_anchor1(anchor)
+                .motor_model(MotorModel::ForceBased)
+                .motor_velocity(real(-side * 0.15), real(200.0))
+                .motor_max_force(real(5.0));
+            g.world.impulse_joints.insert(palm, jaw, joint, true);
+        }
+        g
+    };
+    let (mut a, mut b) = (build(StiffSteps::Implicit), build(StiffSteps::Split));
+    let mut stiff = 0;
+    for frame in 0..120 {
+        a.step();
+        b.step();
+        stiff += (a.soft.substeps_for(SIXTY_HZ) > 1) as usize;
+        let (p, q) = (&a.world.bodies[a.object], &b.world.bodies[b.object]);
+        assert_eq!(
+            (p.position(), p.linvel(), p.angvel()),
+            (q.position(), q.linvel(), q.angvel()),
+            "frame {frame}"
+        );
+        assert_eq!(a.soft.reports(), b.soft.reports(), "frame {frame}");
+    }
+    assert!(stiff > 100, "the steps were stiff: {stiff}");
+    // And the box is held up by the jaws, not dropped.
+    let y = wide(a.world.bodies[a.object].translation().y);
+    assert!(y > -0.005, "held at y = {y} m");
 }

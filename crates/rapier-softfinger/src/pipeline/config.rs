@@ -121,6 +121,7 @@ impl SoftFingerPipeline {
             filter: PairFilter::default(),
             substepping: Substepping::default(),
             stiff_steps: StiffSteps::default(),
+            explicit_only: false,
             fingers: Vec::new(),
             objects: Vec::new(),
             reports: Vec::new(),
@@ -186,6 +187,7 @@ impl SoftFingerPipeline {
     /// Whether a step of `dt` \[s\] with this step's ω runs the implicit load.
     pub(super) fn implicit_for(&self, dt: f64) -> bool {
         self.stiff_steps == StiffSteps::Implicit
+            && !self.explicit_only
             && self.omega_max * dt > self.substepping.max_omega_dt
     }
 

@@ -46,6 +46,12 @@ impl RapierStep for WorldStep<'_> {
         self.world.gravity
     }
 
+    fn jointed(&self, body: RigidBodyHandle) -> bool {
+        let w = &*self.world;
+        w.impulse_joints.attached_joints(body).next().is_some()
+            || w.multibody_joints.rigid_body_link(body).is_some()
+    }
+
     fn sets(&mut self) -> (&mut IslandManager, &mut RigidBodySet, &ColliderSet) {
         let w = &mut *self.world;
         (&mut w.islands, &mut w.bodies, &w.colliders)
@@ -78,6 +84,11 @@ struct PipelineStep<'a> {
 impl RapierStep for PipelineStep<'_> {
     fn gravity(&self) -> Vector {
         self.gravity
+    }
+
+    fn jointed(&self, body: RigidBodyHandle) -> bool {
+        self.impulse_joints.attached_joints(body).next().is_some()
+            || self.multibody_joints.rigid_body_link(body).is_some()
     }
 
     fn sets(&mut self) -> (&mut IslandManager, &mut RigidBodySet, &ColliderSet) {

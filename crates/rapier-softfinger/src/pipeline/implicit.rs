@@ -232,12 +232,7 @@ impl SoftFingerPipeline {
 }
 
 /// W, v, a_ext and the cancelling load of every loaded body, in world units.
-fn read_bodies(
-    loads: &Loads,
-    bodies: &RigidBodySet,
-    gravity: Vector,
-    out: &mut Vec<BodyRows>,
-) {
+fn read_bodies(loads: &Loads, bodies: &RigidBodySet, gravity: Vector, out: &mut Vec<BodyRows>) {
     out.clear();
     for l in &loads.loads {
         let Some(b) = bodies.get(l.body) else {

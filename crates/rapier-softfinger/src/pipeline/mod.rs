@@ -54,6 +54,9 @@ pub struct SoftFingerPipeline {
     filter: PairFilter,
     substepping: Substepping,
     stiff_steps: StiffSteps,
+    /// Set while [`Self::step`] splits a step: no load is implicit then.
+    #[cfg_attr(feature = "serde-serialize", serde(skip))]
+    explicit_only: bool,
     fingers: Vec<FingerEntry>,
     objects: Vec<ObjectEntry>,
     /// Reports and states of the contacts, in lockstep, sorted by (finger, object) index.

@@ -13,6 +13,8 @@ use crate::report::ContactEvent;
 pub(super) trait RapierStep {
     /// The world's gravity.
     fn gravity(&self) -> Vector;
+    /// Whether the body has a joint of Rapier's (impulse or multibody).
+    fn jointed(&self, body: RigidBodyHandle) -> bool;
     /// The sets the soft contacts read and load.
     fn sets(&mut self) -> (&mut IslandManager, &mut RigidBodySet, &ColliderSet);
     /// Steps Rapier with `params` and `hooks`.
@@ -39,15 +41,32 @@ impl SoftFingerPipeline {
         params: &IntegrationParameters,
         hooks: &dyn PhysicsHooks,
     ) {
-        let dt = f(params.dt);
         let gravity = rapier.gravity();
-        if self.stiff_steps == StiffSteps::Implicit {
+        if self.stiff_steps == StiffSteps::Implicit && !self.jointed_finger(rapier) {
             let (islands, bodies, colliders) = rapier.sets();
             self.begin_step(params, gravity, islands, bodies, colliders, hooks);
             rapier.step(params, &SoftFingerHooks::new(self, hooks));
             self.end_step(rapier.sets().1);
             return;
         }
+        // The split path's loads are explicit, its first try at the full
+        // step too (that try's loads are taken back; an implicit one's change
+        // of velocity would not be).
+        self.explicit_only = true;
+        self.drive_split(rapier, params, hooks, gravity);
+        self.explicit_only = false;
+    }
+
+    /// [`Self::drive`]'s split: k from the last step's stiffness, or from
+    /// this step's once its first half has run.
+    fn drive_split(
+        &mut self,
+        rapier: &mut impl RapierStep,
+        params: &IntegrationParameters,
+        hooks: &dyn PhysicsHooks,
+        gravity: Vector,
+    ) {
+        let dt = f(params.dt);
         let mut k = self.substeps_for(dt);
         if k == 1 {
             let (islands, bodies, colliders) = rapier.sets();
@@ -76,6 +95,21 @@ impl SoftFingerPipeline {
         }
         self.events = all_events;
         self.flag_started();
+    }
+
+    /// Whether a registered finger is on a dynamic body with a joint: the
+    /// implicit load treats the bodies it solves for as free, which a joint's
+    /// own solve then undoes (see the [crate docs](crate#stiff-steps)), so a
+    /// stiff step of such a world is split instead.
+    fn jointed_finger(&self, rapier: &mut impl RapierStep) -> bool {
+        self.fingers.iter().any(|finger| {
+            let (_, bodies, colliders) = rapier.sets();
+            let body = colliders
+                .get(finger.handle)
+                .and_then(|co| co.parent())
+                .filter(|&h| bodies.get(h).is_some_and(|b| b.is_dynamic()));
+            body.is_some_and(|h| rapier.jointed(h))
+        })
     }
 
     /// After a split step: a contact that began in any part of it is flagged
