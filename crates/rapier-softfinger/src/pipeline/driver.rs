@@ -46,6 +46,11 @@ impl RapierStep for WorldStep<'_> {
         self.world.gravity
     }
 
+    fn any_joints(&self) -> bool {
+        let w = &*self.world;
+        !w.impulse_joints.is_empty() || w.multibody_joints.multibodies().next().is_some()
+    }
+
     fn jointed(&self, body: RigidBodyHandle) -> bool {
         let w = &*self.world;
         w.impulse_joints.attached_joints(body).next().is_some()
@@ -84,6 +89,10 @@ struct PipelineStep<'a> {
 impl RapierStep for PipelineStep<'_> {
     fn gravity(&self) -> Vector {
         self.gravity
+    }
+
+    fn any_joints(&self) -> bool {
+        !self.impulse_joints.is_empty() || self.multibody_joints.multibodies().next().is_some()
     }
 
     fn jointed(&self, body: RigidBodyHandle) -> bool {

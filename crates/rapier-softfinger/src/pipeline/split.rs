@@ -13,6 +13,8 @@ use crate::report::ContactEvent;
 pub(super) trait RapierStep {
     /// The world's gravity.
     fn gravity(&self) -> Vector;
+    /// Whether the world has any joint of Rapier's.
+    fn any_joints(&self) -> bool;
     /// Whether the body has a joint of Rapier's (impulse or multibody).
     fn jointed(&self, body: RigidBodyHandle) -> bool;
     /// The sets the soft contacts read and load.
@@ -102,6 +104,10 @@ impl SoftFingerPipeline {
     /// own solve then undoes (see the [crate docs](crate#stiff-steps)), so a
     /// stiff step of such a world is split instead.
     fn jointed_finger(&self, rapier: &mut impl RapierStep) -> bool {
+        // A world without joints, as most, pays nothing per step.
+        if !rapier.any_joints() {
+            return false;
+        }
         self.fingers.iter().any(|finger| {
             let (_, bodies, colliders) = rapier.sets();
             let body = colliders
