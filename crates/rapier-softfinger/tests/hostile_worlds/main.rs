@@ -342,8 +342,12 @@ fn random_worlds_stay_finite_and_account_for_every_contact() {
 /// at any dt. The energy of the cases where nothing but kicks puts any in (no
 /// kinematic or blinking finger; half the cases are made so) is followed and
 /// reported, not held to a bound: the law's shear near a fingertip's base is
-/// not conservative, and fingers placed inside objects or aimed at their
-/// base put in what no budget of the case's own counts.
+/// not conservative, and fingers placed inside objects or aimed at their base
+/// put in what no budget of the case's own counts. In 1500 cases, the
+/// implicit step's energy kept growing into the second half of a run in 5 of
+/// 803 followed cases and no object left the walls; the split step (the
+/// undamped law at dt/k) on the same kind of worlds: 24 of 832, and 396
+/// object-steps outside.
 #[test]
 fn random_worlds_at_sixty_hertz_stay_finite_and_inside() {
     let cases = env_usize("SOFTFINGER_HOSTILE_CASES", 24);

@@ -423,6 +423,10 @@ pub(super) struct Coverage {
     pub(super) energy_grew: usize,
     /// Followed cases that ended with more energy than their start and kicks gave.
     pub(super) energy_ended_above: usize,
+    /// Followed cases whose largest energy over the second half of the run
+    /// exceeds that of the first half plus the second half's kicks: energy
+    /// that keeps growing, as an unstable step's does.
+    pub(super) energy_kept_growing: usize,
 }
 
 /// The kinetic and gravity energy of every dynamic body \[J\] (the contacts'
@@ -462,6 +466,7 @@ impl Coverage {
         self.energy_cases += o.energy_cases;
         self.energy_grew += o.energy_grew;
         self.energy_ended_above += o.energy_ended_above;
+        self.energy_kept_growing += o.energy_kept_growing;
     }
 }
 
@@ -479,6 +484,8 @@ pub(super) fn run_case(case: &Case, steps: usize, budget: usize) -> Coverage {
         .iter()
         .all(|f| f.blink.is_none() && !matches!(f.motion, super::Motion::Kinematic { .. }));
     let (mut reference, mut kicked, mut grew, mut last) = (f64::MIN, 0.0f64, false, 0.0f64);
+    // Largest energy of each half of the run, and the kicks of the second.
+    let (mut early, mut late, mut kicked_late) = (f64::MIN, f64::MIN, 0.0f64);
     for step in 0..steps {
         work += run.soft.substeps_for(case.dt);
         if work > budget * steps {
@@ -505,7 +512,11 @@ pub(super) fn run_case(case: &Case, steps: usize, budget: usize) -> Coverage {
             let inertia = b.mass_properties().local_mprops.principal_inertia();
             b.apply_impulse(v(k.dv.0, k.dv.1) * m, true);
             b.apply_torque_impulse(real(k.dw) * inertia, true);
-            kicked += (energy(&run) - before).max(0.0);
+            let gain = (energy(&run) - before).max(0.0);
+            kicked += gain;
+            if 2 * step >= steps {
+                kicked_late += gain;
+            }
         }
         seen.split_steps += (run.soft.substeps_for(case.dt) > 1) as usize;
         run.soft.step_world(&mut run.world, &(), &());
@@ -518,6 +529,11 @@ pub(super) fn run_case(case: &Case, steps: usize, budget: usize) -> Coverage {
                 grew = true;
             }
             last = e;
+            if 2 * step < steps {
+                early = early.max(e);
+            } else {
+                late = late.max(e);
+            }
         }
         seen.object_steps += run.objects.len();
         for c in run.soft.reports() {
@@ -538,5 +554,9 @@ pub(super) fn run_case(case: &Case, steps: usize, budget: usize) -> Coverage {
     let budget = reference + kicked;
     seen.energy_ended_above +=
         (followed && last > budget + 1e-6 * (budget.abs() + kicked)) as usize;
+    // Measured over whole halves, so that a run cut short by its budget of
+    // Rapier steps (no late half) counts as not growing.
+    seen.energy_kept_growing +=
+        (followed && late > early + kicked_late + 1e-6 * (early.abs() + kicked_late)) as usize;
     seen
 }
