@@ -34,50 +34,15 @@ use super::SoftFingerPipeline;
 use super::driver::{StepClock, WorldRef};
 use super::evaluation::Pose64;
 use super::frame::Frame;
-use super::state::{Loads, Scratch};
+use super::state::{BodyRows, DOF, ImplicitScratch, Loads, Scratch};
 use crate::convert::{f, v64};
 use crate::rapier::prelude::*;
 use softgrasp_model::Vec2;
-
-/// Coordinates per body: x, y \[world units\], θ \[rad\].
-const DOF: usize = 3;
-
-/// One loaded body's W, v, a_ext and cancelling load, each (x, y, θ) in
-/// world units.
-type BodyRows = [[f64; DOF]; 4];
 
 /// Step of the central differences, as a fraction of the fingertip radius
 /// (and of the lever, for rotations): small against δ_r and the contact's
 /// curvature, large against the rounding of the poses.
 const DIFFERENCE_FRACTION: f64 = 1e-4;
-
-/// The implicit stage's buffers, reused from step to step.
-#[derive(Clone, Debug, Default)]
-pub(super) struct ImplicitScratch {
-    /// Union–find parents over the step's loads (the loaded bodies).
-    parent: Vec<u32>,
-    /// ∂G_row/∂q_col blocks, row-major, by (row load, column load).
-    blocks: Vec<(u32, u32, [f64; DOF * DOF])>,
-    /// Loads sorted by island and body, as (island's first body, body, load),
-    /// bodies by arena index: the order the loads were made in (which a
-    /// restored snapshot need not repeat) does not reach the solve's rounding.
-    order: Vec<(u32, u32, u32)>,
-    /// Per island root: its first body's arena index.
-    first: Vec<u32>,
-    /// Each load's place in its island.
-    place: Vec<u32>,
-    /// The island's matrix and right-hand side.
-    a: Vec<f64>,
-    b: Vec<f64>,
-    /// The island's explicit velocity change dt (W G + a_ext), and the
-    /// diagonal stiffness terms of the matrix with their right-hand side's,
-    /// for the guard ([`guarded`]).
-    explicit: Vec<f64>,
-    diagonal: Vec<(f64, f64)>,
-    /// Per load: W, v, a_ext and the load that cancels gravity and the
-    /// user's force (world units), each (x, y, θ).
-    bodies: Vec<BodyRows>,
-}
 
 /// The load index of a frame's body if this step loads it and it is dynamic.
 fn dynamic_load(frame: &Frame, loads: &Loads, stamp: u32) -> Option<u32> {

@@ -3,7 +3,6 @@
 //! the buffers a step reuses.
 
 use super::frame::Frames;
-use super::implicit::ImplicitScratch;
 use crate::finger::SoftFinger;
 use crate::geometry::Outline;
 use crate::rapier::prelude::*;
@@ -154,4 +153,39 @@ pub(super) struct Scratch {
     pub(super) kinematic: Vec<(RigidBodyHandle, Pose, Pose)>,
     /// The implicit load's buffers.
     pub(super) implicit: ImplicitScratch,
+}
+
+/// Coordinates per body in the implicit stage: x, y \[world units\], θ \[rad\].
+pub(super) const DOF: usize = 3;
+
+/// One loaded body's W, v, a_ext and cancelling load, each (x, y, θ) in
+/// world units.
+pub(super) type BodyRows = [[f64; DOF]; 4];
+
+/// The implicit stage's buffers, reused from step to step.
+#[derive(Clone, Debug, Default)]
+pub(super) struct ImplicitScratch {
+    /// Union–find parents over the step's loads (the loaded bodies).
+    pub(super) parent: Vec<u32>,
+    /// ∂G_row/∂q_col blocks, row-major, by (row load, column load).
+    pub(super) blocks: Vec<(u32, u32, [f64; DOF * DOF])>,
+    /// Loads sorted by island and body, as (island's first body, body, load),
+    /// bodies by arena index: the order the loads were made in (which a
+    /// restored snapshot need not repeat) does not reach the solve's rounding.
+    pub(super) order: Vec<(u32, u32, u32)>,
+    /// Per island root: its first body's arena index.
+    pub(super) first: Vec<u32>,
+    /// Each load's place in its island.
+    pub(super) place: Vec<u32>,
+    /// The island's matrix and right-hand side.
+    pub(super) a: Vec<f64>,
+    pub(super) b: Vec<f64>,
+    /// The island's explicit velocity change dt (W G + a_ext), and the
+    /// diagonal stiffness terms of the matrix with their right-hand side's,
+    /// for the guard.
+    pub(super) explicit: Vec<f64>,
+    pub(super) diagonal: Vec<(f64, f64)>,
+    /// Per load: W, v, a_ext and the load that cancels gravity and the
+    /// user's force (world units), each (x, y, θ).
+    pub(super) bodies: Vec<BodyRows>,
 }
