@@ -25,7 +25,9 @@
 //! step left it in: no stiffness is derived a second time, and whatever the
 //! law does (rolling, the base, the friction cap, a vertex) is in it. At
 //! rest (v = 0, G balancing a_ext) Δv = 0: the law's equilibria are the
-//! step's.
+//! step's. Where a contact is driven far past its linearisation within the
+//! step and the solve would amplify (see `guarded`), the diagonal of each
+//! coordinate's positive stiffness is solved instead.
 
 // Frame-carrying names keep the frame letters upper case, as in the evaluation.
 #![allow(non_snake_case)]
@@ -66,6 +68,7 @@ fn moved(pose: Pose64, centre: Vec2, shift: Vec2, angle: f64) -> Pose64 {
     }
 }
 
+/// The union–find root of `i`, halving the path on the way.
 fn find(parent: &mut [u32], mut i: u32) -> u32 {
     while parent[i as usize] != i {
         let up = parent[parent[i as usize] as usize];
