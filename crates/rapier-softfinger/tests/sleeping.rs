@@ -133,3 +133,36 @@ fn user_waking_the_object_wakes_the_grasp() {
     }
     assert!((widest - 0.02 / 222.0).abs() < 0.2 * widest, "{widest}");
 }
+
+#[test]
+fn unregistering_a_finger_wakes_the_box_it_held() {
+    // The example-1 box asleep in a 60 Hz grip: Rapier never saw the soft
+    // pairs, so nothing of its own wakes the box when a finger goes; the
+    // plugin does, at the next step, and the box falls out of the grip.
+    let mut g = support::TwoFingerBox::paper()
+        .half_extents(0.05, 0.06)
+        .density(25.0)
+        .press(0.002)
+        .finger_y(0.03)
+        .gravity(support::v(0.0, -9.81))
+        .dt(support::real(1.0 / 60.0))
+        .build();
+    for _ in 0..180 {
+        g.step();
+    }
+    assert!(g.world.bodies[g.object].is_sleeping(), "asleep in the grip");
+    let y0 = g.world.bodies[g.object].translation().y;
+    let (_, right) = g.fingers[0];
+    assert!(
+        g.soft
+            .remove_finger(right, &mut g.world.colliders)
+            .is_some()
+    );
+    g.step();
+    assert!(!g.world.bodies[g.object].is_sleeping(), "woken");
+    for _ in 0..30 {
+        g.step();
+    }
+    let y = g.world.bodies[g.object].translation().y;
+    assert!(y < y0 - 0.01, "fell: y from {y0} to {y} m");
+}

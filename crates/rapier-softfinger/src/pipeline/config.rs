@@ -128,6 +128,7 @@ impl SoftFingerPipeline {
             states: Vec::new(),
             presets: Vec::new(),
             events: Vec::new(),
+            pending_wakes: Vec::new(),
             neighbours: Vec::new(),
             ref_fingers: Vec::new(),
             ref_objects: Vec::new(),

@@ -194,6 +194,7 @@ impl SoftFingerPipeline {
         user_hooks: &dyn PhysicsHooks,
     ) {
         let clock = self.start_step(params);
+        self.wake_after_removals(islands, bodies, colliders);
         let mut scratch = std::mem::take(&mut self.scratch);
         let world = WorldRef {
             bodies,
@@ -241,6 +242,23 @@ impl SoftFingerPipeline {
             }
         }
         self.scratch.saved.clear();
+    }
+
+    /// Wakes the bodies of the contacts a removal ended since the last step.
+    fn wake_after_removals(
+        &mut self,
+        islands: &mut IslandManager,
+        bodies: &mut RigidBodySet,
+        colliders: &ColliderSet,
+    ) {
+        for h in self.pending_wakes.drain(..) {
+            let Some(body) = colliders.get(h).and_then(|co| co.parent()) else {
+                continue;
+            };
+            if bodies.get(body).is_some_and(|b| b.is_sleeping()) {
+                islands.wake_up(bodies, body, true);
+            }
+        }
     }
 
     /// Opens a step: roles up to date, last step's events gone, a new stamp,

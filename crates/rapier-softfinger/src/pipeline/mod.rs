@@ -27,6 +27,7 @@ pub use config::{
 };
 pub use hooks::SoftFingerHooks;
 
+use crate::rapier::prelude::ColliderHandle;
 use crate::report::{ContactEvent, ContactReport};
 use softgrasp_model::Vec2;
 use state::{ContactDyn, FingerEntry, GatherItem, ObjectEntry, Preset, Role, Scratch};
@@ -64,6 +65,9 @@ pub struct SoftFingerPipeline {
     states: Vec<ContactDyn>,
     presets: Vec<Preset>,
     events: Vec<ContactEvent>,
+    /// Colliders whose contacts a removal ended: their bodies are woken at
+    /// the next step.
+    pending_wakes: Vec<ColliderHandle>,
     /// Neighbour list: (finger, object) index pairs in order.
     neighbours: Vec<(u32, u32)>,
     /// Centres \[world units\] of fingers and objects when the list was built.

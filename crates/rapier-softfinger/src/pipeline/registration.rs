@@ -258,6 +258,11 @@ impl SoftFingerPipeline {
     /// Unregisters a finger, ending its contacts and giving the collider back
     /// the hooks flags and collision groups the user had set. Returns the
     /// finger, or `None` if `collider` was not a registered finger.
+    ///
+    /// The contacts' `Ended` events join [`Self::events`] at once (after the
+    /// last step's, until the next step clears them), and the bodies of the
+    /// contacts are woken at the next step: a body asleep on soft contacts
+    /// alone would otherwise stay where they held it.
     pub fn remove_finger(
         &mut self,
         collider: ColliderHandle,
@@ -282,7 +287,8 @@ impl SoftFingerPipeline {
 
     /// Unregisters an object, ending its contacts and giving the collider back
     /// its collision groups. Returns the outline the contacts used, or `None`
-    /// if `collider` was not a registered object.
+    /// if `collider` was not a registered object. Events and wakes as for
+    /// [`Self::remove_finger`].
     pub fn remove_object(
         &mut self,
         collider: ColliderHandle,
@@ -305,10 +311,11 @@ impl SoftFingerPipeline {
         let mut k = 0;
         for j in 0..self.states.len() {
             if pred(&self.states[j]) {
-                self.events.push(ContactEvent::Ended {
-                    finger: self.reports[j].finger,
-                    object: self.reports[j].object,
-                });
+                let (finger, object) = (self.reports[j].finger, self.reports[j].object);
+                self.events.push(ContactEvent::Ended { finger, object });
+                // Rapier never saw the pair: without this, a sleeping body
+                // held by the contact alone would stay where it hung.
+                self.pending_wakes.extend([finger, object]);
             } else {
                 self.states[k] = self.states[j];
                 self.reports[k] = self.reports[j];
