@@ -2,9 +2,10 @@
 //! against the same world with Rapier's rigid discs, frame by frame.
 
 use super::timing::median;
+use super::world::add_fingers;
 use crate::units::real;
+use rapier_softfinger::SoftFingerPipeline;
 use rapier_softfinger::rapier::prelude::*;
-use rapier_softfinger::{Fingertip, SoftFingerBuilder, SoftFingerPipeline};
 use serde::Serialize;
 use std::time::Instant;
 
@@ -94,23 +95,7 @@ impl GameWorld {
             soft.insert_object(co, &mut world.colliders)
                 .expect("cuboid");
         }
-        for (dx, towards) in [(0.058, std::f64::consts::PI), (-0.058, 0.0)] {
-            let fb = world
-                .bodies
-                .insert(RigidBodyBuilder::fixed().translation(Vector::new(dx, 0.53)));
-            let fc = world.colliders.insert_with_parent(
-                ColliderBuilder::ball(0.010),
-                fb,
-                &mut world.bodies,
-            );
-            if soft_on {
-                let finger = SoftFingerBuilder::stiffness_of(Fingertip::PAPER)
-                    .pointing(towards)
-                    .build();
-                soft.insert_finger(fc, finger, &mut world.colliders)
-                    .expect("ball");
-            }
-        }
+        add_fingers(&mut world, soft_on.then_some(&mut soft), (0.0, 0.5));
         Self {
             world,
             soft,

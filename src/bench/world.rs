@@ -69,23 +69,7 @@ impl GraspWorld {
                 soft.insert_object(co, &mut world.colliders)
                     .expect("cuboid");
             }
-            for (dx, towards) in [(0.058, std::f64::consts::PI), (-0.058, 0.0)] {
-                let fb = world
-                    .bodies
-                    .insert(RigidBodyBuilder::fixed().translation(Vector::new(cx + dx, cy + 0.03)));
-                let fc = world.colliders.insert_with_parent(
-                    ColliderBuilder::ball(0.010),
-                    fb,
-                    &mut world.bodies,
-                );
-                if soft_on {
-                    let finger = SoftFingerBuilder::stiffness_of(Fingertip::PAPER)
-                        .pointing(towards)
-                        .build();
-                    soft.insert_finger(fc, finger, &mut world.colliders)
-                        .expect("ball");
-                }
-            }
+            add_fingers(&mut world, soft_on.then_some(&mut soft), (cx, cy));
         }
         Self {
             world,
@@ -100,6 +84,32 @@ impl GraspWorld {
             self.soft.step_world(&mut self.world, &(), &());
         } else {
             self.world.step();
+        }
+    }
+}
+
+/// The two fixed discs of r = 10 mm of a grasp of the box centred at
+/// `centre` \[m\]: 2 mm into its sides, 30 mm above its centre, pointing at
+/// it; registered as the paper's soft fingertips with `soft`.
+pub(super) fn add_fingers(
+    world: &mut PhysicsWorld,
+    mut soft: Option<&mut SoftFingerPipeline>,
+    (cx, cy): (Real, Real),
+) {
+    for (dx, towards) in [(0.058, std::f64::consts::PI), (-0.058, 0.0)] {
+        let fb = world
+            .bodies
+            .insert(RigidBodyBuilder::fixed().translation(Vector::new(cx + dx, cy + 0.03)));
+        let fc =
+            world
+                .colliders
+                .insert_with_parent(ColliderBuilder::ball(0.010), fb, &mut world.bodies);
+        if let Some(soft) = soft.as_deref_mut() {
+            let finger = SoftFingerBuilder::stiffness_of(Fingertip::PAPER)
+                .pointing(towards)
+                .build();
+            soft.insert_finger(fc, finger, &mut world.colliders)
+                .expect("ball");
         }
     }
 }

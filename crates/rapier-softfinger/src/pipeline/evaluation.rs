@@ -12,7 +12,7 @@
 
 use super::config::{DEEP_FRACTION, KEEP_AWAKE_FRACTION};
 use super::frame::Frame;
-use super::math::{atan2, turn_angle};
+use super::math::{atan2, rotate, rotate_back, turn_angle};
 use super::state::{ContactDyn, FingerEntry, Load, Loads, ObjectEntry, Preset};
 use crate::convert::{r, v64, vr};
 use crate::geometry::Touch;
@@ -201,16 +201,8 @@ impl EvalContext<'_> {
         }
         // The contact direction (finger centre into the object) in O, W, F.
         let u_O = touch.direction;
-        let (cos_WO, sin_WO) = frame_O.rot;
-        let u_W = Vec2::new(
-            cos_WO * u_O.x - sin_WO * u_O.y,
-            sin_WO * u_O.x + cos_WO * u_O.y,
-        );
-        let (cos_WF, sin_WF) = frame_F.rot;
-        let u_F = Vec2::new(
-            cos_WF * u_W.x + sin_WF * u_W.y,
-            -sin_WF * u_W.x + cos_WF * u_W.y,
-        );
+        let u_W = rotate(frame_O.rot, u_O);
+        let u_F = rotate_back(frame_F.rot, u_W);
         let p_WP = X_WO.transform_point(vr(touch.point * self.inv_mm));
         Some(Geometry {
             p_WF,
@@ -420,34 +412,16 @@ impl EvalContext<'_> {
             frame_F,
             frame_O,
         };
-        let (cos_WO, sin_WO) = object.rot;
-        let d_W = finger.p - object.p;
-        let p_OF_mm = Vec2::new(
-            cos_WO * d_W.x + sin_WO * d_W.y,
-            -sin_WO * d_W.x + cos_WO * d_W.y,
-        ) * self.mm;
+        let p_OF_mm = rotate_back(object.rot, finger.p - object.p) * self.mm;
         let touch = pair.object.outline.touch(p_OF_mm);
         let radius = pair.finger.fingertip.radius;
         let delta_r = radius - touch.r_a;
-        let q_O = touch.point * self.inv_mm;
-        let p_WP = object.p
-            + Vec2::new(
-                cos_WO * q_O.x - sin_WO * q_O.y,
-                sin_WO * q_O.x + cos_WO * q_O.y,
-            );
+        let p_WP = object.p + rotate(object.rot, touch.point * self.inv_mm);
         if delta_r <= 0.0 {
             return (Vec2::ZERO, p_WP);
         }
-        let u_O = touch.direction;
-        let u_W = Vec2::new(
-            cos_WO * u_O.x - sin_WO * u_O.y,
-            sin_WO * u_O.x + cos_WO * u_O.y,
-        );
-        let (cos_WF, sin_WF) = finger.rot;
-        let u_F = Vec2::new(
-            cos_WF * u_W.x + sin_WF * u_W.y,
-            -sin_WF * u_W.x + cos_WF * u_W.y,
-        );
+        let u_W = rotate(object.rot, touch.direction);
+        let u_F = rotate_back(finger.rot, u_W);
         let g = Geometry {
             p_WF: vr(finger.p),
             p_WP: vr(p_WP),

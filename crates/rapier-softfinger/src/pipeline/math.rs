@@ -1,6 +1,21 @@
 //! The plugin's own trigonometry: `libm`'s with `enhanced-determinism` (the
 //! same bits on every platform, as Rapier's math then is), the platform's
-//! otherwise, and the short series that spare a call for small angles.
+//! otherwise, the short series that spare a call for small angles, and the
+//! turn of a vector into and out of a frame.
+
+use softgrasp_model::Vec2;
+
+/// `v` of a frame whose rotation has (cos, sin) `rot`, in the outer frame.
+#[inline(always)]
+pub(super) fn rotate((c, s): (f64, f64), v: Vec2) -> Vec2 {
+    Vec2::new(c * v.x - s * v.y, s * v.x + c * v.y)
+}
+
+/// `v` of the outer frame in the frame whose rotation has (cos, sin) `rot`.
+#[inline(always)]
+pub(super) fn rotate_back((c, s): (f64, f64), v: Vec2) -> Vec2 {
+    Vec2::new(c * v.x + s * v.y, -s * v.x + c * v.y)
+}
 
 /// `atan2` (see the module docs for which one).
 pub(super) fn atan2(y: f64, x: f64) -> f64 {
