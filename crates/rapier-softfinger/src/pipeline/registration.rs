@@ -158,6 +158,22 @@ impl SoftFingerPipeline {
         self.finger_index(h).map(|i| self.fingers[i].user_filter)
     }
 
+    /// The collider to register: the world unit valid, the collider not yet
+    /// registered, and present.
+    fn unregistered<'c>(
+        &self,
+        collider: ColliderHandle,
+        colliders: &'c mut ColliderSet,
+    ) -> Result<&'c mut Collider, SoftFingerError> {
+        self.check_unit()?;
+        if self.object_index(collider).is_some() || self.finger_index(collider).is_some() {
+            return Err(SoftFingerError::AlreadyRegistered(collider));
+        }
+        colliders
+            .get_mut(collider)
+            .ok_or(SoftFingerError::UnknownCollider(collider))
+    }
+
     /// Registers a ball collider as a soft finger. The fingertip's radius is
     /// the ball's (see [`SoftFinger`]).
     pub fn insert_finger(
@@ -167,14 +183,8 @@ impl SoftFingerPipeline {
         colliders: &mut ColliderSet,
     ) -> Result<(), SoftFingerError> {
         finger.validate()?;
-        self.check_unit()?;
-        if self.object_index(collider).is_some() || self.finger_index(collider).is_some() {
-            return Err(SoftFingerError::AlreadyRegistered(collider));
-        }
+        let co = self.unregistered(collider, colliders)?;
         let mm = self.mm_per_unit();
-        let co = colliders
-            .get_mut(collider)
-            .ok_or(SoftFingerError::UnknownCollider(collider))?;
         let ball = co
             .shape()
             .as_ball()
@@ -219,14 +229,8 @@ impl SoftFingerPipeline {
         collider: ColliderHandle,
         colliders: &mut ColliderSet,
     ) -> Result<(), SoftFingerError> {
-        self.check_unit()?;
-        if self.object_index(collider).is_some() || self.finger_index(collider).is_some() {
-            return Err(SoftFingerError::AlreadyRegistered(collider));
-        }
+        let co = self.unregistered(collider, colliders)?;
         let mm = self.mm_per_unit();
-        let co = colliders
-            .get_mut(collider)
-            .ok_or(SoftFingerError::UnknownCollider(collider))?;
         let outline = Outline::from_shape(co.shape(), mm)
             .ok_or(SoftFingerError::ObjectNotConvexPolygon(collider))?;
         let user_groups = co.collision_groups();
