@@ -240,6 +240,8 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
         blocks,
         order,
         first,
+        island_of,
+        block_order,
         place,
         a,
         b,
@@ -255,11 +257,20 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
         first[root] = first[root].min(body_index(i));
     }
     order.clear();
+    island_of.clear();
     for i in 0..n {
         let root = find(parent, i as u32) as usize;
         order.push((first[root], body_index(i), i as u32));
+        island_of.push(first[root]);
     }
     order.sort_unstable();
+    // Each island's blocks together, in islands' order, and in contact order
+    // within an island (so that an entry sums them in that order).
+    block_order.clear();
+    block_order
+        .extend((0..blocks.len() as u32).map(|k| (island_of[blocks[k as usize].0 as usize], k)));
+    block_order.sort_unstable();
+    let mut next_block = 0;
     place.clear();
     place.resize(n, 0);
     let dt = clock.dt;
@@ -267,7 +278,6 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
     let mut start = 0;
     while start < n {
         let island = order[start].0;
-        let root = find(parent, order[start].2);
         let end = start + order[start..].iter().take_while(|o| o.0 == island).count();
         for (j, &(_, _, i)) in order[start..end].iter().enumerate() {
             place[i as usize] = j as u32;
@@ -288,10 +298,12 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
                 b[DOF * j + k] = dt * (w[k] * g[k] + a_ext[k]);
             }
         }
-        for &(row, col, ref d) in blocks.iter() {
-            if find(parent, row) != root {
-                continue;
-            }
+        let island_blocks = block_order[next_block..]
+            .iter()
+            .take_while(|&&(key, _)| key == island)
+            .count();
+        for &(_, k) in &block_order[next_block..next_block + island_blocks] {
+            let (row, col, ref d) = blocks[k as usize];
             let (jr, jc) = (place[row as usize] as usize, place[col as usize] as usize);
             let w = bodies[row as usize][0];
             let v = bodies[col as usize][1];
@@ -315,6 +327,7 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
             let g = [l.force.x, l.force.y, l.torque];
             explicit.extend((0..DOF).map(|k| dt * (w[k] * g[k] + a_ext[k])));
         }
+        next_block += island_blocks;
         let members = &order[start..end];
         if solve(a, b, m) && guarded(b, explicit, diagonal, members, bodies) {
             for (j, &(_, _, i)) in order[start..end].iter().enumerate() {

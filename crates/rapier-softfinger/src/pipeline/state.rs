@@ -175,6 +175,10 @@ pub(super) struct ImplicitScratch {
     pub(super) order: Vec<(u32, u32, u32)>,
     /// Per island root: its first body's arena index.
     pub(super) first: Vec<u32>,
+    /// Per load: its island's first body's arena index.
+    pub(super) island_of: Vec<u32>,
+    /// The blocks by (island, position): each island's together.
+    pub(super) block_order: Vec<(u32, u32)>,
     /// Each load's place in its island.
     pub(super) place: Vec<u32>,
     /// The island's matrix and right-hand side.
