@@ -16,6 +16,11 @@ const SIXTY_HZ: f64 = 1.0 / 60.0;
 /// two kinematic paper fingertips 2 mm into its sides, 30 mm above its
 /// centre, at step `dt` \[s\].
 fn example_one(dt: f64, stiff: StiffSteps) -> TwoFingerBox {
+    example_one_on(dt, stiff, RigidBodyBuilder::kinematic_position_based())
+}
+
+/// [`example_one`] with both fingertips on bodies built from `finger_body`.
+fn example_one_on(dt: f64, stiff: StiffSteps, finger_body: RigidBodyBuilder) -> TwoFingerBox {
     let mut g = TwoFingerBox::paper()
         .half_extents(0.05, 0.06)
         .density(25.0)
@@ -23,6 +28,7 @@ fn example_one(dt: f64, stiff: StiffSteps) -> TwoFingerBox {
         .finger_y(0.03)
         .gravity(v(0.0, -9.81))
         .dt(real(dt))
+        .finger_body(finger_body)
         .build();
     g.soft = g.soft.clone().with_stiff_steps(stiff);
     g
@@ -403,16 +409,8 @@ fn a_world_whose_finger_is_on_a_joint_splits_its_stiff_steps() {
     // which its joint then holds back, so the default splits such a world's
     // stiff steps: the same bits as StiffSteps::Split.
     let build = |stiff: StiffSteps| {
-        let mut g = TwoFingerBox::paper()
-            .half_extents(0.05, 0.06)
-            .density(25.0)
-            .press(0.002)
-            .finger_y(0.03)
-            .gravity(v(0.0, -9.81))
-            .dt(real(SIXTY_HZ))
-            .finger_body(RigidBodyBuilder::dynamic().additional_mass(0.05))
-            .build();
-        g.soft = g.soft.clone().with_stiff_steps(stiff);
+        let jaw = RigidBodyBuilder::dynamic().additional_mass(0.05);
+        let mut g = example_one_on(SIXTY_HZ, stiff, jaw);
         let palm = g.world.bodies.insert(RigidBodyBuilder::fixed());
         for (i, side) in [(0usize, 1.0f64), (1, -1.0)] {
             let (jaw, _) = g.fingers[i];

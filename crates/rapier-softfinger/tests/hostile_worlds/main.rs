@@ -290,11 +290,9 @@ fn case() -> impl Strategy<Value = Case> {
 }
 use world::*;
 
-#[test]
-fn random_worlds_stay_finite_and_account_for_every_contact() {
-    let cases = env_usize("SOFTFINGER_HOSTILE_CASES", 24);
-    let steps = steps();
-    let config = ProptestConfig {
+/// The random tests' proptest settings for `cases` worlds.
+fn random_config(cases: usize) -> ProptestConfig {
+    ProptestConfig {
         cases: cases as u32,
         // A shrink step reruns a whole world: keep shrinking to minutes, not hours.
         max_shrink_iters: 256,
@@ -303,7 +301,14 @@ fn random_worlds_stay_finite_and_account_for_every_contact() {
             "tests/hostile_worlds.proptest-regressions",
         ))),
         ..ProptestConfig::default()
-    };
+    }
+}
+
+#[test]
+fn random_worlds_stay_finite_and_account_for_every_contact() {
+    let cases = env_usize("SOFTFINGER_HOSTILE_CASES", 24);
+    let steps = steps();
+    let config = random_config(cases);
     let total = std::cell::Cell::new(Coverage::default());
     let mut runner = proptest::test_runner::TestRunner::new(config);
     let result = runner.run(&case(), |c| {
@@ -352,14 +357,7 @@ fn random_worlds_stay_finite_and_account_for_every_contact() {
 fn random_worlds_at_sixty_hertz_stay_finite_and_inside() {
     let cases = env_usize("SOFTFINGER_HOSTILE_CASES", 24);
     let steps = steps();
-    let config = ProptestConfig {
-        cases: cases as u32,
-        max_shrink_iters: 256,
-        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(
-            "tests/hostile_worlds.proptest-regressions",
-        ))),
-        ..ProptestConfig::default()
-    };
+    let config = random_config(cases);
     let total = std::cell::Cell::new(Coverage::default());
     let mut runner = proptest::test_runner::TestRunner::new(config);
     let sixty = (case(), any::<bool>()).prop_map(|(c, quiet)| {
