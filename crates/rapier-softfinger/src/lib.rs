@@ -50,7 +50,8 @@
 //! # How the force reaches Rapier
 //!
 //! Before [`PhysicsPipeline::step`](rapier::pipeline::PhysicsPipeline::step)
-//! the plugin adds its force with `add_force_at_point` (the finger body gets
+//! the plugin adds its force and its torque about the body's centre of mass
+//! with `add_force` and `add_torque` (the finger body gets
 //! the opposite force when it is dynamic; a stiff step hands its load over
 //! as described under [Stiff steps](#stiff-steps)); after the step it restores each
 //! body's user force and torque to what the user had set, bit for bit. A
