@@ -33,6 +33,7 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate::simulate_sweep, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate_release, m)?)?;
     m.add_function(wrap_pyfunction!(timing::rust_api_seconds, m)?)?;
+    m.add_function(wrap_pyfunction!(timing::moments_by_state, m)?)?;
     let presets: Vec<&str> = softgrasp_model::PRESETS.iter().map(|p| p.0).collect();
     m.add("PRESETS", presets)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

@@ -7,7 +7,7 @@
 
 use rayon::prelude::*;
 use softgrasp_model::hard::{self, HardContact};
-use softgrasp_model::{Grasp, GraspState, Regime};
+use softgrasp_model::{Grasp, Regime};
 use std::mem::MaybeUninit;
 
 /// Angles per chunk of work: large enough that a chunk's bookkeeping is
@@ -24,16 +24,17 @@ pub const CONTACT_KEYS: [&str; 5] = ["delta_r", "delta_phi", "phi", "F_r", "F_ph
 /// The grasp-wide quantities, in the order of [`Columns::grasp`].
 pub const GRASP_KEYS: [&str; 4] = ["M", "M_r", "M_phi", "M_h"];
 
-/// The results for n angles and k contacts. Undefined values are NaN, as
-/// the command leaves their cells empty.
-pub struct Columns {
+/// The output buffers for n angles and k contacts, not yet written: every
+/// slot is written by [`evaluate`]. Undefined values are NaN, as the command
+/// leaves their cells empty.
+pub struct Columns<'a> {
     /// M, M_r, M_φ \[N·mm\] of (25)–(27) and M_h \[N·mm\] of (6), n each.
-    pub grasp: [Vec<f64>; 4],
+    pub grasp: [&'a mut [MaybeUninit<f64>]; 4],
     /// Whether θ lies inside the valid range, n values.
-    pub valid: Vec<bool>,
+    pub valid: &'a mut [MaybeUninit<bool>],
     /// δ_r \[mm\], δ_φ \[rad\], φ \[rad\], F_r \[N\], F_φ \[N\]: k × n values
     /// each, contact-major.
-    pub per_contact: [Vec<f64>; 5],
+    pub per_contact: [&'a mut [MaybeUninit<f64>]; 5],
 }
 
 /// One chunk's share of every output column, not yet written.
@@ -45,68 +46,53 @@ struct Chunk<'a> {
     per_contact: Vec<&'a mut [MaybeUninit<f64>]>,
 }
 
-/// Evaluates `grasp` at every θ of `theta` \[rad\], on all of rayon's
-/// threads once there are [`PARALLEL_FROM`] angles.
-#[must_use]
-pub fn evaluate(grasp: &Grasp, theta: &[f64]) -> Columns {
+/// Evaluates `grasp` at every θ of `theta` \[rad\] into `out`, on all of
+/// rayon's threads once there are [`PARALLEL_FROM`] angles. After it returns
+/// every slot of `out` is written.
+///
+/// The caller allocates the buffers (the bindings take them from numpy,
+/// whose allocator asks the kernel for huge pages on large arrays, so that
+/// the first write to a fresh 10⁶-angle output is not one page fault per
+/// 4 KiB) and leaves them unwritten: zeroing them first would be a serial
+/// pass over every output before the parallel one that overwrites it.
+///
+/// # Panics
+/// If a buffer's length is not n (grasp, valid) or k·n (per contact).
+pub fn evaluate(grasp: &Grasp, theta: &[f64], out: Columns<'_>) {
     let n = theta.len();
     let k = grasp.contacts().len();
-    // Uninitialised buffers: zeroing them first would be a serial pass over
-    // every output before the parallel one that overwrites it.
-    let mut out = Columns {
-        grasp: std::array::from_fn(|_| Vec::with_capacity(n)),
-        valid: Vec::with_capacity(n),
-        per_contact: std::array::from_fn(|_| Vec::with_capacity(n * k)),
-    };
+    assert!(
+        out.grasp.iter().all(|v| v.len() == n)
+            && out.valid.len() == n
+            && out.per_contact.iter().all(|v| v.len() == n * k),
+        "output buffers must hold n = {n} (grasp-wide) and k n = {} (per contact) values",
+        n * k
+    );
     if n == 0 {
-        return out;
+        return;
     }
     let hard_contacts = grasp.hard_contacts();
-    let chunks = split(&mut out, theta, k);
+    let chunks = split(out, theta, k);
     let run = |c: Chunk<'_>| fill(grasp, &hard_contacts, c);
     if n >= PARALLEL_FROM {
         chunks.into_par_iter().for_each(run);
     } else {
         chunks.into_iter().for_each(run);
     }
-    // SAFETY: the chunks tile the first n (n·k per-contact) slots of every
-    // buffer, and `fill` writes each slot of its chunk at every angle.
-    unsafe {
-        for v in &mut out.grasp {
-            v.set_len(n);
-        }
-        out.valid.set_len(n);
-        for v in &mut out.per_contact {
-            v.set_len(n * k);
-        }
-    }
-    out
-}
-
-/// The first `len` slots of `v`'s spare capacity (which holds at least
-/// that many).
-fn slots<T>(v: &mut Vec<T>, len: usize) -> &mut [MaybeUninit<T>] {
-    let spare = v.spare_capacity_mut();
-    let len = len.min(spare.len());
-    &mut spare[..len]
 }
 
 /// The output buffers cut into chunks of [`CHUNK`] angles.
-fn split<'a>(out: &'a mut Columns, theta: &'a [f64], k: usize) -> Vec<Chunk<'a>> {
+fn split<'a>(out: Columns<'a>, theta: &'a [f64], k: usize) -> Vec<Chunk<'a>> {
     let n = theta.len();
-    let mut grasp: Vec<_> = out
-        .grasp
-        .iter_mut()
-        .map(|v| slots(v, n).chunks_mut(CHUNK))
-        .collect();
+    let mut grasp: Vec<_> = out.grasp.into_iter().map(|v| v.chunks_mut(CHUNK)).collect();
     let mut per_contact: Vec<_> = out
         .per_contact
-        .iter_mut()
-        .flat_map(|v| slots(v, n * k).chunks_mut(n))
+        .into_iter()
+        .flat_map(|v| v.chunks_mut(n))
         .map(|column| column.chunks_mut(CHUNK))
         .collect();
     debug_assert_eq!(per_contact.len(), CONTACT_KEYS.len() * k);
-    slots(&mut out.valid, n)
+    out.valid
         .chunks_mut(CHUNK)
         .zip(theta.chunks(CHUNK))
         .map(|(valid, theta)| Chunk {
@@ -118,9 +104,17 @@ fn split<'a>(out: &'a mut Columns, theta: &'a [f64], k: usize) -> Vec<Chunk<'a>>
         .collect()
 }
 
-/// Fills one chunk: [`Grasp::state_in_sc`] and [`hard::moment_sc`] at each θ,
-/// the model's own evaluation (the one `softgrasp sweep` prints), with one
-/// state reused over the chunk so that no angle allocates.
+/// Fills one chunk with the model's own evaluation, the one `softgrasp
+/// sweep` prints: [`SoftContact::state_sc`](softgrasp_model::SoftContact::state_sc) of every contact at each θ,
+/// their moments summed as [`Grasp::state`] sums them (M_r and M_φ over the
+/// contacts in order, undefined when a contact's F_φ is), and
+/// [`hard::moment_sc`].
+///
+/// The loop runs contact by contact over the chunk's angles rather than
+/// angle by angle over the contacts: each output column is then written in
+/// one sequential stream, and no per-angle [`GraspState`](softgrasp_model::GraspState)
+/// is built. The sums see the contacts in the same order, so the values
+/// are those of [`Grasp::state`] bit for bit.
 fn fill(grasp: &Grasp, hard_contacts: &[HardContact], c: Chunk<'_>) {
     let Chunk {
         theta,
@@ -129,29 +123,47 @@ fn fill(grasp: &Grasp, hard_contacts: &[HardContact], c: Chunk<'_>) {
         per_contact: mut pc,
     } = c;
     let k = grasp.contacts().len();
-    let mut st = GraspState::default();
-    for (j, &th) in theta.iter().enumerate() {
-        let (sin_t, cos_t) = th.sin_cos();
-        grasp.state_in_sc(th, sin_t, cos_t, &mut st);
-        for (i, s) in st.contacts.iter().enumerate() {
+    let sc: Vec<(f64, f64)> = theta.iter().map(|t| t.sin_cos()).collect();
+    let mut m_r = vec![0.0; theta.len()];
+    let mut m_phi = vec![0.0; theta.len()];
+    let mut defined = vec![true; theta.len()];
+    for (i, contact) in grasp.contacts().iter().enumerate() {
+        let h = contact.setup().h;
+        let [delta_r, delta_phi, phi, f_r, f_phi] =
+            [0, 1, 2, 3, 4].map(|q| std::mem::take(&mut pc[q * k + i]));
+        for (j, (&th, &(sin_t, cos_t))) in theta.iter().zip(&sc).enumerate() {
+            let s = contact.state_sc(th, sin_t, cos_t);
+            delta_r[j].write(s.delta_r);
+            delta_phi[j].write(s.delta_phi.unwrap_or(f64::NAN));
+            phi[j].write(s.phi.unwrap_or(f64::NAN));
             // With the finger centre inside the object (28)–(37) do not
             // apply and the command prints no F_r either.
-            let f_r = if s.regime == Regime::CentreInside {
+            f_r[j].write(if s.regime == Regime::CentreInside {
                 f64::NAN
             } else {
                 s.f_r
+            });
+            f_phi[j].write(s.f_phi.unwrap_or(f64::NAN));
+            m_r[j] += s.moment_r();
+            match s.f_phi {
+                Some(f) => m_phi[j] -= h * f,
+                None => defined[j] = false,
+            }
+        }
+    }
+    let range = grasp.valid_range();
+    for (j, (&th, &(sin_t, cos_t))) in theta.iter().zip(&sc).enumerate() {
+        let m = m_r[j] + m_phi[j];
+        let [m_out, m_r_out, m_phi_out] =
+            if defined[j] && m.is_finite() && m_r[j].is_finite() && m_phi[j].is_finite() {
+                [m, m_r[j], m_phi[j]]
+            } else {
+                [f64::NAN; 3]
             };
-            pc[i][j].write(s.delta_r);
-            pc[k + i][j].write(s.delta_phi.unwrap_or(f64::NAN));
-            pc[2 * k + i][j].write(s.phi.unwrap_or(f64::NAN));
-            pc[3 * k + i][j].write(f_r);
-            pc[4 * k + i][j].write(s.f_phi.unwrap_or(f64::NAN));
-        }
-        let moments = st.moments.map_or([f64::NAN; 3], |m| [m.m, m.m_r, m.m_phi]);
-        for (column, value) in g.iter_mut().zip(moments) {
-            column[j].write(value);
-        }
+        g[0][j].write(m_out);
+        g[1][j].write(m_r_out);
+        g[2][j].write(m_phi_out);
         g[3][j].write(hard::moment_sc(hard_contacts, sin_t, cos_t));
-        valid[j].write(st.valid);
+        valid[j].write(range.contains(th));
     }
 }

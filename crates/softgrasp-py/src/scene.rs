@@ -4,11 +4,12 @@
 use crate::backend;
 use crate::convert::{array_like, finite_values, json_to_py, py_to_json, value_error};
 use crate::moments::{self, CONTACT_KEYS, GRASP_KEYS};
-use numpy::{PyArray1, PyArrayMethods};
+use numpy::{Element, IxDyn, PyArray, PyArray1, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use softgrasp_model::hard::STANDARD_GRAVITY;
 use softgrasp_model::{Gravity, InputError, Scene};
+use std::mem::MaybeUninit;
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -141,31 +142,38 @@ impl PyScene {
     ) -> PyResult<Bound<'py, PyDict>> {
         let array = array_like(theta_rad, "theta_rad", "rad")?;
         let theta = finite_values(&array, "theta_rad", "rad").map_err(value_error)?;
-        let scene = Arc::clone(&self.scene);
         let values: &[f64] = &theta.values;
-        let columns = py.detach(|| moments::evaluate(scene.grasp(), values));
-        let shape = theta.shape;
         let k = self.scene.contacts.len();
+        let shape = theta.shape;
         let mut per_contact_shape = vec![k];
         per_contact_shape.extend_from_slice(&shape);
+        // Uninitialised numpy arrays, written once by `evaluate`.
+        let grasp_arrays: [_; 4] =
+            std::array::from_fn(|_| unsafe { PyArray::<f64, _>::new(py, shape.as_slice(), false) });
+        let valid_array = unsafe { PyArray::<bool, _>::new(py, shape.as_slice(), false) };
+        let contact_arrays: [_; 5] = std::array::from_fn(|_| unsafe {
+            PyArray::<f64, _>::new(py, per_contact_shape.as_slice(), false)
+        });
+        // SAFETY: each array was just made, C-contiguous, and no other
+        // reference to it exists until this function returns it; the
+        // slices end before that, and `evaluate` writes every slot (or
+        // panics, when the arrays are dropped unread).
+        let columns = unsafe {
+            moments::Columns {
+                grasp: grasp_arrays.each_ref().map(|a| uninit_slice(a)),
+                valid: uninit_slice(&valid_array),
+                per_contact: contact_arrays.each_ref().map(|a| uninit_slice(a)),
+            }
+        };
+        let scene = Arc::clone(&self.scene);
+        py.detach(|| moments::evaluate(scene.grasp(), values, columns));
         let out = PyDict::new(py);
-        let moments::Columns {
-            grasp,
-            valid,
-            per_contact,
-        } = columns;
-        for (key, v) in GRASP_KEYS.iter().zip(grasp) {
-            out.set_item(key, PyArray1::from_vec(py, v).reshape(shape.as_slice())?)?;
+        for (key, a) in GRASP_KEYS.iter().zip(grasp_arrays) {
+            out.set_item(key, a)?;
         }
-        out.set_item(
-            "valid",
-            PyArray1::from_vec(py, valid).reshape(shape.as_slice())?,
-        )?;
-        for (key, v) in CONTACT_KEYS.iter().zip(per_contact) {
-            out.set_item(
-                key,
-                PyArray1::from_vec(py, v).reshape(per_contact_shape.as_slice())?,
-            )?;
+        out.set_item("valid", valid_array)?;
+        for (key, a) in CONTACT_KEYS.iter().zip(contact_arrays) {
+            out.set_item(key, a)?;
         }
         Ok(out)
     }
@@ -235,4 +243,18 @@ impl PyScene {
             self.scene.mass
         )
     }
+}
+
+/// The elements of a fresh array as unwritten slots.
+///
+/// # Safety
+/// `a` must be C-contiguous and nothing else may read or write its data
+/// while the slice lives.
+// The data is numpy's, behind the handle, as for numpy's own unsafe
+// `as_slice_mut(&self)`.
+#[allow(clippy::mut_from_ref)]
+unsafe fn uninit_slice<'a, T: Element>(
+    a: &'a Bound<'_, PyArray<T, IxDyn>>,
+) -> &'a mut [MaybeUninit<T>] {
+    unsafe { std::slice::from_raw_parts_mut(a.data().cast::<MaybeUninit<T>>(), a.len()) }
 }

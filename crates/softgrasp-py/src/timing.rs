@@ -2,9 +2,12 @@
 //! bindings' overhead can be measured against it in one process.
 
 use crate::convert::{array_like, finite_values, value_error};
+use crate::moments::{CONTACT_KEYS, GRASP_KEYS};
 use crate::scene::PyScene;
+use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 use softgrasp_model::{Regime, hard};
 use std::hint::black_box;
 use std::sync::Arc;
@@ -36,9 +39,17 @@ pub fn rust_api_seconds(
     }
 }
 
-fn state_seconds(scene: &softgrasp_model::Scene, theta: &[f64]) -> f64 {
+/// The values of `Scene.moments` by the plain route, [`Grasp::state`]
+/// (which allocates its contacts) and [`hard::moment`] at each angle:
+/// M, M_r, M_φ, M_h (4 n), valid (n), δ_r, δ_φ, φ, F_r, F_φ (5 k n,
+/// contact-major), as `Scene.moments` orders them.
+///
+/// [`Grasp::state`]: softgrasp_model::Grasp::state
+fn reference_columns(
+    scene: &softgrasp_model::Scene,
+    theta: &[f64],
+) -> (Vec<f64>, Vec<bool>, Vec<f64>) {
     let grasp = scene.grasp();
-    let t0 = Instant::now();
     let n = theta.len();
     let k = grasp.contacts().len();
     let hard_contacts = grasp.hard_contacts();
@@ -66,8 +77,41 @@ fn state_seconds(scene: &softgrasp_model::Scene, theta: &[f64]) -> f64 {
             contact[4 * k * n + at] = c.f_phi.unwrap_or(f64::NAN);
         }
     }
-    black_box((&m, &valid, &contact));
+    (m, valid, contact)
+}
+
+fn state_seconds(scene: &softgrasp_model::Scene, theta: &[f64]) -> f64 {
+    let t0 = Instant::now();
+    black_box(reference_columns(scene, theta));
     t0.elapsed().as_secs_f64()
+}
+
+/// `Scene.moments`'s values by the plain route of [`reference_columns`],
+/// for the test that the chunked evaluation equals it bit for bit:
+/// {"M", "M_r", "M_phi", "M_h", "valid"} of shape (n,) and the per-contact
+/// keys of shape (k, n), for a one-dimensional `theta_rad` [rad].
+#[pyfunction]
+#[pyo3(name = "_moments_by_state")]
+pub fn moments_by_state<'py>(
+    py: Python<'py>,
+    scene: &PyScene,
+    theta_rad: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let array = array_like(theta_rad, "theta_rad", "rad")?;
+    let theta = finite_values(&array, "theta_rad", "rad").map_err(value_error)?;
+    let n = theta.values.len();
+    let k = scene.scene.contacts.len();
+    let (m, valid, contact) = reference_columns(&scene.scene, &theta.values);
+    let out = PyDict::new(py);
+    for (q, key) in GRASP_KEYS.iter().enumerate() {
+        out.set_item(key, PyArray1::from_slice(py, &m[q * n..(q + 1) * n]))?;
+    }
+    out.set_item("valid", PyArray1::from_vec(py, valid))?;
+    for (q, key) in CONTACT_KEYS.iter().enumerate() {
+        let column = &contact[q * k * n..(q + 1) * k * n];
+        out.set_item(key, PyArray1::from_slice(py, column).reshape([k, n])?)?;
+    }
+    Ok(out)
 }
 
 fn moment_seconds(scene: &softgrasp_model::Scene, theta: &[f64]) -> f64 {

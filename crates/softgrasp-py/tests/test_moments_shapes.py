@@ -79,3 +79,26 @@ def test_moment_is_the_sum_of_its_parts_and_restores(scene):
     # Example 1 is moment stable: M theta < 0 away from 0 inside the range.
     inside = got["valid"] & (theta != 0)
     assert (got["M"][inside] * theta[inside] < 0).all()
+
+
+@pytest.mark.parametrize("preset", softgrasp.PRESETS)
+def test_the_chunked_evaluation_equals_the_state_of_each_angle_bit_for_bit(preset):
+    # Scene.moments runs contact by contact over chunks of angles, in
+    # parallel; the reference calls Grasp::state at each angle. Both must
+    # give the same bits (the same NaN where undefined, the same sign of
+    # zero), inside the valid range and far past both its ends.
+    scene = softgrasp.Scene.preset(preset)
+    r = scene.valid_range()
+    lo, hi = r["lo"]["theta_rad"], r["hi"]["theta_rad"]
+    theta = np.concatenate([np.linspace(-1.5, 1.5, 40_001), np.linspace(lo, hi, 10_001)])
+    got = scene.moments(theta)
+    want = softgrasp._native._moments_by_state(scene, theta)
+    assert set(got) == set(want)
+    for key, value in want.items():
+        assert got[key].shape == value.shape, key
+        if key == "valid":
+            np.testing.assert_array_equal(got[key], value)
+        else:
+            np.testing.assert_array_equal(got[key].view(np.uint64), value.view(np.uint64), err_msg=key)
+    # The angles reach where M is undefined and where it is defined.
+    assert np.isnan(want["M"]).any() and np.isfinite(want["M"]).any()
