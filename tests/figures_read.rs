@@ -21,6 +21,55 @@ fn scene(name: &str) -> String {
     format!("{}/examples/scenes/{name}.json", env!("CARGO_MANIFEST_DIR"))
 }
 
+/// The example scene `name` with every contact's face written out as
+/// `face_deg` and `h`, computed here from the polygon (the outward normal
+/// of edge i, from vertex i to i + 1 counter-clockwise, and its distance
+/// from the COM at the origin), in place of a face index or an omitted `h`.
+/// The figures of a scene must not depend on how its faces are named; this
+/// form is also the one every earlier release of the command reads.
+fn explicit_faces(name: &str) -> String {
+    let text = std::fs::read_to_string(scene(name)).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let polygon: Vec<(f64, f64)> = v["object"]["polygon"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| (p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+        .collect();
+    let n = polygon.len();
+    let normal = |i: usize| {
+        let (a, b) = (polygon[i], polygon[(i + 1) % n]);
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let len = dx.hypot(dy);
+        ((dy / len, -dx / len), a)
+    };
+    for c in v["contacts"].as_array_mut().unwrap() {
+        let c = c.as_object_mut().unwrap();
+        let edge = match c.remove("face") {
+            Some(i) => i.as_u64().unwrap() as usize,
+            None => {
+                let want = c["face_deg"].as_f64().unwrap().to_radians();
+                (0..n)
+                    .min_by(|&i, &j| {
+                        let off = |k: usize| {
+                            let (m, _) = normal(k);
+                            (m.1.atan2(m.0) - want).sin().abs()
+                                + (1.0 - (m.1.atan2(m.0) - want).cos())
+                        };
+                        off(i).total_cmp(&off(j))
+                    })
+                    .unwrap()
+            }
+        };
+        let ((nx, ny), a) = normal(edge);
+        c.insert("face_deg".into(), ny.atan2(nx).to_degrees().into());
+        c.insert("h".into(), (a.0 * nx + a.1 * ny).into());
+    }
+    let p = tmp(&format!("{name}_explicit.json"));
+    std::fs::write(&p, serde_json::to_string_pretty(&v).unwrap()).unwrap();
+    p.to_str().unwrap().to_owned()
+}
+
 /// Writes a figure with `args` to `file` and returns its SVG text.
 fn plot(file: &str, args: &[&str]) -> (PathBuf, String) {
     let p = tmp(file);
@@ -98,7 +147,7 @@ fn three_contacts_each_draw_their_forces_in_their_own_colour() {
         "triangle_forces.svg",
         &[
             "--scene",
-            &scene("triangle_three_fingers"),
+            &explicit_faces("triangle_three_fingers"),
             "--kind",
             "forces",
         ],
@@ -116,14 +165,15 @@ fn three_contacts_each_draw_their_forces_in_their_own_colour() {
     assert_eq!(shear.len(), 3, "three colours for three contacts");
 }
 
-/// The legend box: the white, translucent rectangle with a black border.
+/// The legend box: the rectangle with a black border (white and
+/// translucent, or drawn as a border over a separate white fill).
 fn legend_box(svg: &str) -> (f64, f64, f64, f64) {
     let doc = roxmltree::Document::parse(svg).unwrap();
     let r = doc
         .descendants()
         .find(|n| {
             n.has_tag_name("rect")
-                && n.attribute("fill") == Some("#FFFFFF")
+                && matches!(n.attribute("fill"), Some("#FFFFFF" | "none"))
                 && n.attribute("stroke") == Some("#000000")
         })
         .expect("a legend");
@@ -205,7 +255,7 @@ const DIGIT_EM: f64 = 0.636;
 fn y_tick_labels_fit_left_of_the_axis_and_the_y_range_shows_the_curves() {
     let (_, svg) = plot(
         "hexagon_moments.svg",
-        &["--scene", &scene("hexagon_uneven"), "--no-sim"],
+        &["--scene", &explicit_faces("hexagon_uneven"), "--no-sim"],
     );
     let ticks = y_ticks(&svg);
     assert!(ticks.len() >= 5, "{ticks:?}");
@@ -244,6 +294,12 @@ fn y_tick_labels_fit_left_of_the_axis_and_the_y_range_shows_the_curves() {
         let span = xs.clone().fold(f64::MIN, f64::max) - xs.fold(f64::MAX, f64::min);
         assert!(span > 300.0, "{span}");
     }
+    // The scene as the user wrote it (faces by index) draws the same curves.
+    let (_, by_index) = plot(
+        "hexagon_moments_by_index.svg",
+        &["--scene", &scene("hexagon_uneven"), "--no-sim"],
+    );
+    assert_eq!(curves(&by_index), curves(&svg));
 }
 
 #[test]
@@ -299,13 +355,22 @@ fn force_arrows_end_inside_the_slender_object_of_example_3() {
             tip_x > x0 && tip_x < x1,
             "head at {tip_x} outside ({x0}, {x1})"
         );
+        // A horizontal head's apex is the vertex whose x the other two
+        // share; it points along +x for the arrow pressing on the left
+        // face, whose head must then stay on the left half (and the other
+        // way round), or the two arrows cross.
+        let apex = h
+            .iter()
+            .max_by(|a, b| (a.0 - tip_x).abs().total_cmp(&(b.0 - tip_x).abs()))
+            .unwrap();
+        let from_left = apex.0 > tip_x;
+        assert_eq!(
+            tip_x < mid,
+            from_left,
+            "the head at x = {tip_x} px points {} but lies on the other half (mid {mid})",
+            if from_left { "+x" } else { "-x" }
+        );
     }
-    // The two arrows do not cross: the heads stay on their own halves.
-    let sides: Vec<bool> = heads
-        .iter()
-        .map(|h| h.iter().map(|p| p.0).sum::<f64>() / 3.0 > mid)
-        .collect();
-    assert_ne!(sides[0], sides[1]);
 }
 
 #[test]
@@ -413,10 +478,12 @@ fn atlas_refuses_a_scene_it_cannot_map_with_one_line_naming_what() {
         ("trapezoid_two_fingertips", "object.polygon"),
     ] {
         let p = tmp(&format!("atlas_{name}.svg"));
+        // A map left by an earlier run must not pass for one drawn now.
+        let _ = std::fs::remove_file(&p);
         let out = softgrasp(&[
             "atlas",
             "--scene",
-            &scene(name),
+            &explicit_faces(name),
             "--out",
             p.to_str().unwrap(),
         ]);

@@ -10,9 +10,20 @@ use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+/// The `softgrasp` binary the tests run: the one named by the environment
+/// variable `SOFTGRASP_BIN` when it is set (to run this suite against
+/// another build, such as an earlier release, and see which behaviours it
+/// lacks), else this package's own.
+pub fn binary() -> PathBuf {
+    std::env::var_os("SOFTGRASP_BIN").map_or_else(
+        || PathBuf::from(env!("CARGO_BIN_EXE_softgrasp")),
+        PathBuf::from,
+    )
+}
+
 /// Runs the `softgrasp` binary with `args`.
 pub fn softgrasp<S: AsRef<OsStr>>(args: &[S]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_softgrasp"))
+    Command::new(binary())
         .args(args)
         .output()
         .expect("the binary runs")
@@ -20,7 +31,7 @@ pub fn softgrasp<S: AsRef<OsStr>>(args: &[S]) -> Output {
 
 /// Runs the `softgrasp` binary with `args` in the directory `dir`.
 pub fn softgrasp_in<S: AsRef<OsStr>>(dir: &Path, args: &[S]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_softgrasp"))
+    Command::new(binary())
         .args(args)
         .current_dir(dir)
         .output()
