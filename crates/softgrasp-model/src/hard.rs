@@ -94,22 +94,32 @@ pub struct Theorem1Evidence {
 /// Theorem 1, (9): the hard-finger grasp is moment stable iff Σ p_iᵀ f_i > 0
 /// (given (3), so that (8) holds). A sum within its rounding bound of 0 (a
 /// grasp without preload, or one whose terms cancel exactly) is
-/// [`Verdict::AtBoundary`].
+/// [`Verdict::AtBoundary`]; the bound is [`p_dot_f_rounding_bound`] of all
+/// contacts \[N·mm\].
 #[must_use]
 pub fn theorem1(contacts: &[HardContact]) -> Verdict<Theorem1Evidence> {
     let s = sum_p_dot_f(contacts);
-    // A sum of 2n products has rounding at most 2n u Σ|p_x f_x| + |p_y f_y|
-    // (to first order); the forces and points themselves carry a few u
-    // each from (13)-(14) and the face geometry, hence 2n + 8.
-    let terms: f64 = contacts
-        .iter()
-        .map(|c| (c.point.x * c.force.x).abs() + (c.point.y * c.force.y).abs())
-        .sum();
-    let bound = (2.0 * contacts.len() as f64 + 8.0) * UNIT_ROUNDOFF * terms;
+    let bound = p_dot_f_rounding_bound(contacts);
     Verdict::from_margins(
         &[Margin { margin: s, bound }],
         Theorem1Evidence { sum_p_dot_f: s },
     )
+}
+
+/// A bound on the rounding error \[N·mm\] of Σ p_iᵀ f_i over `contacts` (one
+/// contact: of its p_iᵀ f_i).
+///
+/// Why this bound: a sum of 2n products has rounding at most
+/// 2n u Σ(|p_x f_x| + |p_y f_y|) to first order (u = [`UNIT_ROUNDOFF`]); the
+/// forces and points themselves carry a few u each from (13)–(14) and the
+/// face geometry, hence (2n + 8) u Σ(|p_x f_x| + |p_y f_y|).
+#[must_use]
+pub fn p_dot_f_rounding_bound(contacts: &[HardContact]) -> f64 {
+    let terms: f64 = contacts
+        .iter()
+        .map(|c| (c.point.x * c.force.x).abs() + (c.point.y * c.force.y).abs())
+        .sum();
+    (2.0 * contacts.len() as f64 + 8.0) * UNIT_ROUNDOFF * terms
 }
 
 /// Evidence for the per-contact condition (10).
@@ -119,12 +129,23 @@ pub struct Condition10Evidence {
     pub p_dot_f: Vec<f64>,
 }
 
-/// The sufficient condition (10): p_iᵀ f_i > 0 for every contact.
+/// The sufficient condition (10): p_iᵀ f_i > 0 for every contact. A
+/// contact whose p_iᵀ f_i lies within its rounding bound of 0
+/// ([`p_dot_f_rounding_bound`] of that contact, 10u (|p_x f_x| + |p_y f_y|)
+/// \[N·mm\]) makes the verdict [`Verdict::AtBoundary`] unless another
+/// contact fails; the bound given is that of the first such contact.
 #[must_use]
 pub fn condition10(contacts: &[HardContact]) -> Verdict<Condition10Evidence> {
     let p_dot_f: Vec<f64> = contacts.iter().map(|c| c.point.dot(c.force)).collect();
-    let holds = p_dot_f.iter().all(|&v| v > 0.0);
-    Verdict::from_bool(holds, Condition10Evidence { p_dot_f })
+    let margins: Vec<Margin> = contacts
+        .iter()
+        .zip(&p_dot_f)
+        .map(|(c, &margin)| Margin {
+            margin,
+            bound: p_dot_f_rounding_bound(std::slice::from_ref(c)),
+        })
+        .collect();
+    Verdict::from_margins(&margins, Condition10Evidence { p_dot_f })
 }
 
 /// Evidence for the friction cone at one contact.
@@ -144,14 +165,35 @@ pub struct FrictionConeEvidence {
 /// (1) as printed, fᵀe_t ≤ μ |fᵀe_n|, bounds the tangential force on one side
 /// only and admits pulling forces; the form here is the cone the text and
 /// Fig. 3 (c) describe.
+///
+/// Both inequalities are judged against rounding: f·e_n and μ f·e_n − |f·t|
+/// \[N\] each carry at most 10u times the sum of the absolute values of
+/// their products (u = [`UNIT_ROUNDOFF`]: two products and a sum per dot
+/// product, one more product and a difference, and a few u in the force and
+/// the normal, as for [`p_dot_f_rounding_bound`]); within that bound of 0 the
+/// verdict is [`Verdict::AtBoundary`] (a force exactly on the cone's edge,
+/// or a lost contact's zero force), with the bound of the first such
+/// inequality \[N\].
 #[must_use]
 pub fn friction_cone(force: Vec2, normal: Vec2, mu: f64) -> Verdict<FrictionConeEvidence> {
     let e_n = -normal;
     let f_n = force.dot(e_n);
     let f_t = force.dot(normal.perp());
-    let holds = f_n >= 0.0 && f_t.abs() <= mu * f_n;
-    Verdict::from_bool(
-        holds,
+    let t = normal.perp();
+    let n_terms = (force.x * e_n.x).abs() + (force.y * e_n.y).abs();
+    let t_terms = (force.x * t.x).abs() + (force.y * t.y).abs();
+    let u10 = 10.0 * UNIT_ROUNDOFF;
+    Verdict::from_margins(
+        &[
+            Margin {
+                margin: f_n,
+                bound: u10 * n_terms,
+            },
+            Margin {
+                margin: mu * f_n - f_t.abs(),
+                bound: u10 * (mu * n_terms + t_terms),
+            },
+        ],
         FrictionConeEvidence {
             normal: f_n,
             tangential: f_t,
@@ -186,12 +228,25 @@ pub fn gamma_m(l: f64, h: f64) -> (f64, f64) {
 /// γ_m ≤ γ_f, i.e. h / |l| ≤ μ. The paper writes h/l with l > 0 (contacts
 /// above the COM); for l < 0 the needed tilt points along −t, which a
 /// weight-carrying force does not have when the contact is below the COM.
+///
+/// μ − h/|l| within 2u h/|l| of 0 (u = [`UNIT_ROUNDOFF`]: the one rounding
+/// of the quotient, and one of h or l from the face geometry) is
+/// [`Verdict::AtBoundary`], e.g. μ = 0.5 for h = 50, l = 100 mm.
 #[must_use]
 pub fn condition12(l: f64, h: f64, mu: f64) -> Verdict<Condition12Evidence> {
     let (gm, mu_required) = gamma_m(l, h);
     let gamma_f = mu.atan();
-    Verdict::from_bool(
-        mu_required <= mu,
+    // l = 0 needs μ = ∞: no bound, it fails.
+    let bound = if mu_required.is_finite() {
+        2.0 * UNIT_ROUNDOFF * mu_required
+    } else {
+        0.0
+    };
+    Verdict::from_margins(
+        &[Margin {
+            margin: mu - mu_required,
+            bound,
+        }],
         Condition12Evidence {
             gamma_f,
             gamma_m: gm,
@@ -251,12 +306,73 @@ mod tests {
         assert!(friction_cone(Vec2::new(-2.0, 0.9), n, 0.5).holds());
         assert!(!friction_cone(Vec2::new(-2.0, 1.1), n, 0.5).holds());
         assert!(!friction_cone(Vec2::new(2.0, 0.0), n, 0.5).holds());
+        // |f·t| = μ f·e_n exactly (1 = 0.5 · 2): on the cone's edge.
+        let v = friction_cone(Vec2::new(-2.0, 1.0), n, 0.5);
+        assert_eq!(
+            v.at_boundary(),
+            Some(10.0 * UNIT_ROUNDOFF * (0.5 * 2.0 + 1.0))
+        );
+        // A lost contact's zero force is at the boundary of f·e_n ≥ 0.
+        assert_eq!(
+            friction_cone(Vec2::new(0.0, 0.0), n, 0.5).at_boundary(),
+            Some(0.0)
+        );
     }
 
     #[test]
     fn condition12_needs_mu_at_least_h_over_l() {
-        assert!(condition12(100.0, 50.0, 0.5).holds());
-        assert!(!condition12(100.0, 50.0, 0.49).holds());
-        assert!(!condition12(0.0, 50.0, 10.0).holds());
+        assert!(condition12(100.0, 50.0, 0.51).holds());
+        assert!(condition12(100.0, 50.0, 0.49).fails());
+        assert!(condition12(0.0, 50.0, 10.0).fails());
+        // h/|l| = 0.5 = μ exactly: on the boundary, with the quotient's bound.
+        let v = condition12(100.0, 50.0, 0.5);
+        assert_eq!(v.at_boundary(), Some(2.0 * UNIT_ROUNDOFF * 0.5));
+        // One ulp of 0.5 above μ is within it: rounding cannot tell.
+        assert!(
+            condition12(100.0, 50.0, 0.5 - f64::EPSILON / 4.0)
+                .at_boundary()
+                .is_some()
+        );
+    }
+
+    #[test]
+    fn condition10_and_theorem1_at_an_exactly_cancelling_force_are_at_the_boundary() {
+        // p = (50, 50), f = (−4, 4): pᵀf = −200 + 200 = 0 exactly, and the
+        // mirror contact the same, so (9)'s sum is 0 too.
+        let f = |x: f64, y: f64| Vec2::new(x, y);
+        let c = vec![
+            HardContact {
+                point: f(50.0, 50.0),
+                force: f(-4.0, 4.0),
+                normal: f(1.0, 0.0),
+                mu: None,
+            },
+            HardContact {
+                point: f(-50.0, 50.0),
+                force: f(4.0, 4.0),
+                normal: f(-1.0, 0.0),
+                mu: None,
+            },
+        ];
+        // Each contact's terms are 200 + 200 N·mm: 10u · 400 = 4.4e-13.
+        let v10 = condition10(&c);
+        assert_eq!(v10.evidence().p_dot_f, vec![0.0, 0.0]);
+        assert_eq!(v10.at_boundary(), Some(10.0 * UNIT_ROUNDOFF * 400.0));
+        // The sum's 2n + 8 = 12 u over 800 N·mm.
+        assert_eq!(
+            theorem1(&c).at_boundary(),
+            Some(12.0 * UNIT_ROUNDOFF * 800.0)
+        );
+        // The first contact's force tilted by 1e-6 N either way decides.
+        let mut tilted = c.clone();
+        tilted[0].force = f(-4.0, 4.0 + 1e-6);
+        assert!(
+            condition10(&tilted).at_boundary().is_some(),
+            "contact 2 still on it"
+        );
+        tilted[1].force = f(4.0, 4.0 + 1e-6);
+        assert!(condition10(&tilted).holds());
+        tilted[0].force = f(-4.0, 4.0 - 1e-6);
+        assert!(condition10(&tilted).fails());
     }
 }

@@ -167,10 +167,47 @@
 //!   [`stability::report`] gives K, the period and every verdict about θ*
 //!   ([`stability::MomentEquilibrium`]).
 //! - A verdict whose deciding number lies within its rounding bound of the
-//!   threshold is [`Verdict::AtBoundary`], with the bound.
+//!   threshold is [`Verdict::AtBoundary`], with the bound (see
+//!   [Verdicts at the boundary](#verdicts-at-the-boundary-within-rounding)).
 //! - [`plausibility::scene_warnings`] and [`fit::StiffnessFit::warnings`]
 //!   list input that is valid but looks like a mistake (mm typed as m,
 //!   degrees as radians, …) as [`Warning`]s.
+
+//!
+//! # Verdicts at the boundary, within rounding
+//!
+//! A verdict is decided by the sign of a computed number (a margin). Where
+//! that number lies within a bound on its rounding error of the threshold,
+//! the computation cannot tell whether the condition holds, and the verdict
+//! is [`Verdict::AtBoundary`] with that bound (`at the boundary, within
+//! rounding (bound 2.10e-15)` in `softgrasp check`; `"verdict":
+//! "at_boundary"` with `"rounding_bound"` in its JSON, in the unit of the
+//! deciding number below) instead of failing or holding by a sign that
+//! rounding chose. Each bound is a forward error bound of the number as the
+//! crate computes it, against the same formula in exact arithmetic on the
+//! same inputs, derived operation by operation in its doc comment.
+//!
+//! | verdict | deciding number, > 0 (or ≥ 0) to hold | bound | unit |
+//! |---|---|---|---|
+//! | Lemma 1 ([`stability::lemma1`]) | −g at the ends of (40), then −max dM_r/dθ | [`stability::g_rounding_bound`]; 3 k_r π L² r times it plus 8u \|dM_r/dθ\| | – ; N·mm/rad |
+//! | (51) of Theorem 2 ([`stability::theorem2_condition`]) | the smallest braced factor over the samples | [`stability::theorem2_lhs_rounding_bound`] at that sample | rad²·mm |
+//! | Theorem 2 itself ([`stability::StabilityReport::theorem2_at_boundary`]) | M(0) = 0, Lemma 1 and (51) | at the boundary when none fails and one of Lemma 1, (51) is | – |
+//! | (5) ([`stability::moment_stability`]) | −max M(θ)/θ over the samples | [`stability::moment_rounding_bound`] / \|θ\| at that sample | N·mm/rad |
+//! | Theorem 1, (9) ([`hard::theorem1`]) | Σ p_iᵀ f_i | [`hard::p_dot_f_rounding_bound`], (2n + 8) u Σ(\|p_x f_x\| + \|p_y f_y\|) | N·mm |
+//! | (10) ([`hard::condition10`]) | each p_iᵀ f_i | the same bound of one contact, 10u (\|p_x f_x\| + \|p_y f_y\|) | N·mm |
+//! | (12) ([`hard::condition12`]) | μ − h/\|l\| | 2u h/\|l\| | – |
+//! | friction cone (1) ([`hard::friction_cone`]) | f·e_n and μ f·e_n − \|f·t\| | 10u times the sum of the absolute values of their products | N |
+//!
+//! (u = [`verdict::UNIT_ROUNDOFF`].) Lemma 2 has no such state: h / r_a of
+//! two positive numbers is positive in `f64` as it is in exact arithmetic,
+//! so rounding cannot decide it ([`stability::lemma2`]). M(0) = 0 in
+//! Theorem 2 is judged with [`stability::BALANCE_TOLERANCE`], far above
+//! rounding, so rounding cannot make it fail. The examples of the paper are
+//! far from every bound: (51)'s is 3.8e-12 against a factor of 102 for
+//! example 1. A grasp built on an exact 16-63-65 right triangle puts
+//! Lemma 1 on its boundary, and one with φ(0) = 90° and δ_φ(0) = h/l rad at
+//! the l where (51)'s factor is stationary at θ = 0 puts (51) on its
+//! boundary (tests `verdict_rounding.rs`).
 
 #![warn(missing_docs)]
 

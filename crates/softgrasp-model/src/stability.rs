@@ -6,7 +6,7 @@
 //! [`SAMPLES`] interior points of the range (the range itself is solved
 //! exactly, see [`SoftContact::valid_range`](crate::SoftContact::valid_range)).
 
-use crate::contact::{SoftContact, ValidRange};
+use crate::contact::{ContactState, SoftContact, ValidRange};
 use crate::grasp::Grasp;
 use crate::hard::{
     self, Condition10Evidence, Condition12Evidence, EquilibriumResidual, FrictionConeEvidence,
@@ -128,6 +128,13 @@ pub struct Lemma2Evidence {
 }
 
 /// Lemma 2 at one contact: Δφ and Δδ_φ increase monotonically with θ.
+///
+/// This verdict has no at-the-boundary state, because rounding cannot
+/// decide it: inside the range r_a > 0 and h > 0, so the computed h / r_a
+/// is a quotient of two positive numbers and is > 0 (a correctly rounded
+/// division keeps the sign, and it would round to 0 only for h / r_a
+/// below 5e-324), and 1 + h / r_a ≥ 1. The verdict fails only where r_a ≤ 0
+/// at a sample, which is the end of the range, not its rounding.
 #[must_use]
 pub fn lemma2(contact: &SoftContact, range: &ValidRange) -> Verdict<Lemma2Evidence> {
     let (mut min_dd, mut min_d) = (f64::INFINITY, f64::INFINITY);
@@ -152,11 +159,16 @@ pub struct Theorem2Evidence {
     pub min_lhs: f64,
     /// Where it is attained \[rad\].
     pub at_theta: f64,
-    /// The left-hand side of (51) at θ = 0.
+    /// The left-hand side of (51) at θ = 0 \[rad²·mm\].
     pub lhs_at_zero: f64,
 }
 
-/// (51) at one contact over the range.
+/// (51) at one contact over the range: the smallest braced factor
+/// ([`SoftContact::theorem2_lhs`]) over the samples must be > 0. Within its
+/// rounding bound of 0 ([`theorem2_lhs_rounding_bound`] at the sample where
+/// it is smallest, \[rad²·mm\]) the verdict is [`Verdict::AtBoundary`]: in
+/// exact arithmetic the factor may be 0 there, where the strict (51) fails,
+/// or just above it.
 #[must_use]
 pub fn theorem2_condition(contact: &SoftContact, range: &ValidRange) -> Verdict<Theorem2Evidence> {
     let (mut worst, mut at) = (f64::INFINITY, 0.0);
@@ -172,14 +184,184 @@ pub fn theorem2_condition(contact: &SoftContact, range: &ValidRange) -> Verdict<
     let at_zero = contact
         .theorem2_lhs(&contact.state(0.0))
         .unwrap_or(f64::NEG_INFINITY);
-    Verdict::from_bool(
-        worst > 0.0,
+    // An undefined factor (−∞) or an empty range (+∞) has no bound: it fails
+    // or holds as before.
+    let bound = if worst.is_finite() {
+        theorem2_lhs_rounding_bound(contact, &contact.state(at)).unwrap_or(0.0)
+    } else {
+        0.0
+    };
+    Verdict::from_margins(
+        &[Margin {
+            margin: worst,
+            bound,
+        }],
         Theorem2Evidence {
             min_lhs: worst,
             at_theta: at,
             lhs_at_zero: at_zero,
         },
     )
+}
+
+/// Bounds on the absolute rounding errors of the values of a
+/// [`ContactState`] as [`SoftContact::state`] computes them, against the
+/// same formulas in exact arithmetic on the same inputs (r, h, l, δ_r(0),
+/// φ(0) and δ_φ(0) as the scene file gives them, in degrees for the angles;
+/// θ as given). To first order in u = [`UNIT_ROUNDOFF`]; the bounds that use
+/// them double their sum to cover the second-order terms.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StateRounding {
+    /// Of r_a \[mm\].
+    pub r_a: f64,
+    /// Of the lever arm L sin(β − θ) \[mm\].
+    pub lever: f64,
+    /// Of φ \[rad\].
+    pub phi: f64,
+    /// Of δ_φ \[rad\].
+    pub delta_phi: f64,
+}
+
+/// [`StateRounding`] of `state`, a state of `contact` from
+/// [`SoftContact::state`]; `None` where φ or δ_φ is undefined.
+///
+/// Why these bounds. Each correctly rounded operation adds at most u times
+/// its result; sin θ, cos θ, ln and hypot add at most 2u (one ulp); π, 2/3
+/// and π/180 are stored to u. Following [`SoftContact::state`]:
+///
+/// - r_a(0) = r − δ_r(0) carries u r_a(0), d0 = r_a(0) + h carries 2u d0;
+/// - r_a = r_a(0) cos θ − h (1 − cos θ) + l sin θ carries
+///   u (5 r_a(0) |cos θ| + 2 h |cos θ| + 3 h |1 − cos θ| + 3 |l sin θ| + |r_a|),
+///   without the 2 h |cos θ| at θ = 0, where cos θ = 1 exactly;
+/// - the lever l cos θ − d0 sin θ carries u (3 |l cos θ| + 5 d0 |sin θ| + |lever|);
+/// - of the constants: L = hypot(d0, l) 4u relative, √(L² − h²) 4u,
+///   a = √(L² − h²)/(L + h) 10u, κ = h/√(L² − h²) 5u, 2L/(L + h) 10u;
+///   D = L + r_a + h carries 6u D + e(r_a);
+/// - ρ = −(2L/(L + h)) r_a D / p² (or its reciprocal form), p = lever ± a D
+///   with both terms of one sign, so |p| = |lever| + a D without
+///   cancellation: relative 56u + e(r_a)/r_a + 3 e(r_a)/D + 2 e(lever)/|p|;
+///   1/ρ(0) the same at θ = 0 (61u), and y = ρ/ρ(0) their sum plus u;
+/// - the increment κ ln y carries κ e(y) + 8u |κ ln y|, since ln y is
+///   well conditioned in absolute terms (d ln y = dy / y);
+/// - φ = (φ(0) + θ) + increment carries 2u |φ(0)| (degrees to
+///   radians) + u |φ(0) + θ| + u |φ| + the increment's, δ_φ = δ_φ(0) +
+///   increment 2u |δ_φ(0)| + u |δ_φ| + the increment's.
+#[must_use]
+pub fn state_rounding(contact: &SoftContact, state: &ContactState) -> Option<StateRounding> {
+    let u = UNIT_ROUNDOFF;
+    let st = contact.setup();
+    let (phi, delta_phi) = (state.phi?, state.delta_phi?);
+    let (h, l) = (st.h, st.l);
+    let r_a0 = st.fingertip.radius - st.delta_r0;
+    let d0 = r_a0 + h;
+    let (sin_t, cos_t) = state.theta.sin_cos();
+    let cos_libm = if state.theta == 0.0 {
+        0.0
+    } else {
+        2.0 * h * cos_t.abs()
+    };
+    let e_ra = u
+        * (5.0 * r_a0.abs() * cos_t.abs()
+            + cos_libm
+            + 3.0 * h * (1.0 - cos_t).abs()
+            + 3.0 * (l * sin_t).abs()
+            + state.r_a.abs());
+    let e_lever = u * (3.0 * (l * cos_t).abs() + 5.0 * d0 * sin_t.abs() + state.lever.abs());
+    let big_d = contact.big_l() + state.r_a + h;
+    let p = state.lever.abs() + contact.a() * big_d;
+    let e_y = 118.0 * u + e_ra / state.r_a.abs() + 3.0 * e_ra / big_d + 2.0 * e_lever / p;
+    let increment = delta_phi - st.delta_phi0;
+    let e_inc = contact.kappa() * e_y + 8.0 * u * increment.abs();
+    Some(StateRounding {
+        r_a: e_ra,
+        lever: e_lever,
+        phi: u * (2.0 * st.phi0.abs() + (st.phi0 + state.theta).abs() + phi.abs()) + e_inc,
+        delta_phi: u * (2.0 * st.delta_phi0.abs() + delta_phi.abs()) + e_inc,
+    })
+}
+
+/// A bound on the rounding error \[rad²·mm\] of (51)'s braced factor
+/// B = δ_φ X + w h, X = (2φ − π)(r_a + h) − lever · w, w = φ (π − φ), as
+/// [`SoftContact::theorem2_lhs`] computes it at `state`; `None` where φ or
+/// δ_φ is undefined.
+///
+/// Why this bound: with b = r_a + h and c = 2φ − π, following each operation
+/// (π stored to u, so that w carries u (2w + φπ) and c carries u (π + |c|))
+/// gives the arithmetic's error
+/// u [|δ_φ| (b (π + 6|c|) + |lever| (6w + φπ)) + h (4w + φπ)]. The state's
+/// own errors ([`state_rounding`]) enter through the partial derivatives
+/// ∂B/∂δ_φ = X, ∂B/∂φ = δ_φ (2b − lever (π − 2φ)) + (π − 2φ) h,
+/// ∂B/∂r_a = δ_φ c and ∂B/∂lever = −δ_φ w. The sum, doubled
+/// for the second-order terms, is the bound. For example 1 it is 3.8e-12
+/// at θ = 0, against a factor of 102.
+#[must_use]
+pub fn theorem2_lhs_rounding_bound(contact: &SoftContact, state: &ContactState) -> Option<f64> {
+    let u = UNIT_ROUNDOFF;
+    let e = state_rounding(contact, state)?;
+    let (phi, dphi) = (state.phi?, state.delta_phi?);
+    let h = contact.setup().h;
+    let pi = std::f64::consts::PI;
+    let w = phi * (pi - phi);
+    let (b, c, lever) = (state.r_a + h, 2.0 * phi - pi, state.lever);
+    let x = c * b - lever * w;
+    let arithmetic = u
+        * (dphi.abs()
+            * (b.abs() * (pi + 6.0 * c.abs()) + lever.abs() * (6.0 * w.abs() + phi.abs() * pi))
+            + h * (4.0 * w.abs() + phi.abs() * pi));
+    let d_phi = dphi * (2.0 * b - lever * (pi - 2.0 * phi)) + (pi - 2.0 * phi) * h;
+    let propagated = x.abs() * e.delta_phi
+        + d_phi.abs() * e.phi
+        + (dphi * c).abs() * e.r_a
+        + (dphi * w).abs() * e.lever;
+    let bound = 2.0 * (arithmetic + propagated);
+    bound.is_finite().then_some(bound)
+}
+
+/// A bound on the rounding error \[N·mm\] of M(θ) as [`Grasp::moment`]
+/// computes it; `None` where M or a state's error is undefined.
+///
+/// Why this bound: each contact adds T = lever F_r − h F_φ. F_r = k_r π δ_r²
+/// carries 5u F_r of its own arithmetic (π stored to u) and 2 k_r π δ_r e(δ_r),
+/// with e(δ_r) = e(r_a) + u δ_r; F_φ = (2/3) k_φ π r³ δ_φ / (w r_a) carries
+/// u (14 + φπ/w) |F_φ| (the constant 7u, w as in
+/// [`theorem2_lhs_rounding_bound`], the recomputed r_a = r − δ_r and the
+/// products) and, through its partial derivatives,
+/// |F_φ (π − 2φ)/w| e(φ) + (2/3) k_φ π r³ / (w r_a) e(δ_φ) +
+/// |F_φ/r_a| (e(r_a) + u δ_r), the state's errors of [`state_rounding`]. The two products add u |lever F_r| + u h |F_φ|, and
+/// the 2n terms' sums at most 2n u Σ|terms|. The sum, doubled for the
+/// second-order terms, is the bound.
+#[must_use]
+pub fn moment_rounding_bound(grasp: &Grasp, theta: f64) -> Option<f64> {
+    let u = UNIT_ROUNDOFF;
+    let pi = std::f64::consts::PI;
+    let n = grasp.contacts().len() as f64;
+    let (mut err, mut terms) = (0.0, 0.0);
+    for c in grasp.contacts() {
+        let s = c.state(theta);
+        if s.delta_r <= 0.0 {
+            // Separated: both terms are exactly 0.
+            continue;
+        }
+        let e = state_rounding(c, &s)?;
+        let phi = s.phi?;
+        let f_phi = s.f_phi?;
+        let ft = &c.setup().fingertip;
+        let h = c.setup().h;
+        let w = phi * (pi - phi);
+        let e_dr = e.r_a + u * s.delta_r;
+        let e_fr = 5.0 * u * s.f_r + 2.0 * ft.k_r * pi * s.delta_r * e_dr;
+        // ∂F_φ/∂δ_φ = (2/3) k_φ π r³ / (w r_a), whatever δ_φ.
+        let dfphi_ddphi = ft.shear_coefficient() / (w * s.r_a);
+        let e_fphi = u * (14.0 + phi.abs() * pi / w) * f_phi.abs()
+            + (f_phi * (pi - 2.0 * phi) / w).abs() * e.phi
+            + dfphi_ddphi.abs() * e.delta_phi
+            + (f_phi / s.r_a).abs() * e_dr;
+        let (t_r, t_phi) = ((s.lever * s.f_r).abs(), (h * f_phi).abs());
+        err += s.f_r * e.lever + s.lever.abs() * e_fr + h * e_fphi + u * (t_r + t_phi);
+        terms += t_r + t_phi;
+    }
+    let bound = 2.0 * (err + 2.0 * n * u * terms);
+    bound.is_finite().then_some(bound)
 }
 
 /// Evidence for the moment stability (5) over the range.
@@ -195,7 +377,13 @@ pub struct MomentStabilityEvidence {
     pub m_at_zero: f64,
 }
 
-/// The moment stability (5), M(θ) θ < 0, over the sampled valid range.
+/// The moment stability (5), M(θ) θ < 0, over the sampled valid range: the
+/// largest M(θ)/θ must be < 0. Within its rounding bound of 0
+/// ([`moment_rounding_bound`] over |θ| at the sample where it is largest,
+/// \[N·mm/rad\]) the verdict is [`Verdict::AtBoundary`]. That needs M to
+/// vanish to rounding at a θ ≠ 0 where M θ is largest, a double root of M;
+/// no grasp of the paper comes near it: for example 1 the bound is 1.7e-6
+/// N·mm/rad against a largest M/θ of −3.3e4.
 #[must_use]
 pub fn moment_stability(grasp: &Grasp) -> Verdict<MomentStabilityEvidence> {
     let range = grasp.valid_range();
@@ -211,14 +399,25 @@ pub fn moment_stability(grasp: &Grasp) -> Verdict<MomentStabilityEvidence> {
             at = t;
         }
     }
-    // A range that holds no θ ≠ 0 (worst still −∞) does not show (5).
-    Verdict::from_bool(
-        worst < 0.0 && worst > f64::NEG_INFINITY,
-        MomentStabilityEvidence {
-            max_m_over_theta: worst,
-            at_theta: at,
-            m_at_zero: grasp.moments_at_zero().m,
-        },
+    let evidence = MomentStabilityEvidence {
+        max_m_over_theta: worst,
+        at_theta: at,
+        m_at_zero: grasp.moments_at_zero().m,
+    };
+    // A range that holds no θ ≠ 0 (worst still −∞) does not show (5), and
+    // an undefined M (+∞) fails it: neither has a rounding bound.
+    if !worst.is_finite() {
+        return Verdict::Fails(evidence);
+    }
+    // M/θ carries M's bound over |θ| and one rounding of the quotient.
+    let bound = moment_rounding_bound(grasp, at)
+        .map_or(0.0, |b| b / at.abs() + UNIT_ROUNDOFF * worst.abs());
+    Verdict::from_margins(
+        &[Margin {
+            margin: -worst,
+            bound,
+        }],
+        evidence,
     )
 }
 
@@ -238,8 +437,12 @@ pub struct StabilityReport {
     /// (51) per contact.
     pub theorem2_condition: Vec<Verdict<Theorem2Evidence>>,
     /// Theorem 2's conclusion applies: (51) at every contact, M(0) = 0 and
-    /// Lemma 1.
+    /// Lemma 1, each holding (not at the boundary).
     pub theorem2_applies: bool,
+    /// Theorem 2 neither applies nor is refuted by rounding: M(0) = 0 and
+    /// no hypothesis fails, but one of Lemma 1 and (51) is at the boundary,
+    /// within rounding (its verdict carries the bound).
+    pub theorem2_at_boundary: bool,
     /// (5) over the sampled range.
     pub moment_stability: Verdict<MomentStabilityEvidence>,
     /// Theorem 1 (9) with the θ = 0 forces held invariant.
@@ -388,13 +591,24 @@ fn report_with(grasp: &Grasp, mass: f64, search: bool) -> StabilityReport {
         .iter()
         .map(|c| c.mu.map(|mu| hard::friction_cone(c.force, c.normal, mu)))
         .collect();
+    // Theorem 2's hypotheses besides M(0) = 0: none may fail, and it
+    // applies when none is at the boundary either.
+    let no_fail = t2
+        .iter()
+        .map(Verdict::fails)
+        .chain(lemma1.iter().map(Verdict::fails))
+        .all(|f| !f);
+    let none_at = t2
+        .iter()
+        .map(Verdict::at_boundary)
+        .chain(lemma1.iter().map(Verdict::at_boundary))
+        .all(|b| b.is_none());
     StabilityReport {
         range,
         m_at_zero: m0,
         stiffness: grasp.stiffness(),
-        theorem2_applies: balanced
-            && t2.iter().all(Verdict::holds)
-            && lemma1.iter().all(Verdict::holds),
+        theorem2_applies: balanced && no_fail && none_at,
+        theorem2_at_boundary: balanced && no_fail && !none_at,
         lemma1,
         lemma2,
         theorem2_condition: t2,

@@ -55,17 +55,27 @@ impl<E> Verdict<E> {
     /// one lies within its bound of 0 (the bound kept is that of the first
     /// such margin, so list them in the order a reader should see them),
     /// `Holds` when every margin exceeds its bound.
+    ///
+    /// A bound that overflowed to +∞ is taken as `f64::MAX` (so that it
+    /// stays a JSON number), a NaN bound as 0.
     pub fn from_margins(margins: &[Margin], evidence: E) -> Self {
+        let bound = |m: &Margin| {
+            if m.bound.is_nan() {
+                0.0
+            } else {
+                m.bound.min(f64::MAX)
+            }
+        };
         if margins
             .iter()
-            .any(|m| m.margin.is_nan() || m.margin < -m.bound)
+            .any(|m| m.margin.is_nan() || m.margin < -bound(m))
         {
             return Verdict::Fails(evidence);
         }
         let at = margins
             .iter()
-            .find(|m| m.margin.abs() <= m.bound)
-            .map(|m| m.bound);
+            .find(|m| m.margin.abs() <= bound(m))
+            .map(bound);
         match at {
             Some(rounding_bound) => Verdict::AtBoundary {
                 evidence,
@@ -78,6 +88,11 @@ impl<E> Verdict<E> {
     /// Whether the condition holds (not at the boundary).
     pub fn holds(&self) -> bool {
         matches!(self, Verdict::Holds(_))
+    }
+
+    /// Whether the condition fails (not at the boundary).
+    pub fn fails(&self) -> bool {
+        matches!(self, Verdict::Fails(_))
     }
 
     /// The rounding bound when the verdict is at the boundary.
@@ -189,6 +204,10 @@ mod tests {
                 .at_boundary()
                 .is_none()
         );
+        // An overflowed bound stays a number; a NaN one decides by the sign.
+        let inf = Verdict::from_margins(&[m(1.0, f64::INFINITY)], ());
+        assert_eq!(inf.at_boundary(), Some(f64::MAX));
+        assert!(Verdict::from_margins(&[m(1.0, f64::NAN)], ()).holds());
     }
 
     #[test]
