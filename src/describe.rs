@@ -281,6 +281,8 @@ fn soft_verdict_lines(o: &mut String, rep: &StabilityReport) {
         "Theorem 2: {}",
         if rep.theorem2_applies {
             "applies (M(0) = 0, Lemma 1 and (51) at every contact), so the grasp is moment stable"
+        } else if rep.theorem2_at_boundary {
+            "at the boundary, within rounding (M(0) = 0 and no hypothesis fails, but Lemma 1 or (51) is at the boundary at a contact, with the bound above); it is a sufficient condition only"
         } else {
             "does not apply (it needs M(0) = 0, Lemma 1 and (51) at every contact); it is a sufficient condition only"
         }

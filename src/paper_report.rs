@@ -181,7 +181,7 @@ fn theorem2_claim(scene: &Scene, ex: &str, paper: &str, paper_says_holds: bool) 
             format!(
                 "contact {}: {} (left side {} at theta = 0, smallest {} at {} deg)",
                 i + 1,
-                v.word(),
+                v.describe(),
                 sig(e.lhs_at_zero, 4),
                 sig(e.min_lhs, 4),
                 deg(e.at_theta)
@@ -694,7 +694,13 @@ fn example_section(o: &mut String, title: &str, cl: &[Claim], scene: &Scene) {
     let _ = writeln!(
         o,
         "| Theorem 2 applies | {} |",
-        if rep.theorem2_applies { "yes" } else { "no" }
+        if rep.theorem2_applies {
+            "yes"
+        } else if rep.theorem2_at_boundary {
+            "at the boundary, within rounding"
+        } else {
+            "no"
+        }
     );
     let _ = writeln!(
         o,

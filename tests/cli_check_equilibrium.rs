@@ -112,6 +112,113 @@ fn a_verdict_within_rounding_says_at_the_boundary_with_its_bound() {
     );
 }
 
+/// A symmetric grasp whose (51) factor has its minimum over the range at
+/// θ = 0 and that minimum 0: at φ(0) = 90° the factor at 0 is
+/// (π²/4)(h − l δ_φ(0)), zero for δ_φ(0) = h/l rad, and its slope at 0
+/// vanishes for l² = b (2b + w r_a) / w with b = r_a + h, w = π²/4 (the
+/// model's `verdict_rounding` tests derive it). r_a(0) = 10 − 2 = 8 mm,
+/// h = 50 mm; `mu` = h/|l| rounded to 17 digits, so that (12) sits on its
+/// boundary as well. Returns the scene and its δ_φ(0) of contact 1 [deg].
+fn theorem2_boundary_scene() -> (String, f64) {
+    let (h, r_a0) = (50.0f64, 8.0f64);
+    let (b, w) = (r_a0 + h, std::f64::consts::PI.powi(2) / 4.0);
+    let l = (b * (2.0 * b + w * r_a0) / w).sqrt();
+    let d = (h / l).to_degrees();
+    let mu = h / l;
+    let json = format!(
+        r#"{{"finger": {{"radius": 10, "k_r": 0.377, "k_phi": 0.166}},
+      "object": {{"mass": 0.3, "height": 140.0, "width": 100.0}},
+      "contacts": [
+        {{"l": {l:?}, "h": 50.0, "phi0_deg": 90, "delta_r0": 2, "delta_phi0_deg": {d:?}, "mu": {mu:?}}},
+        {{"l": {:?}, "h": 50.0, "phi0_deg": 90, "delta_r0": 2, "delta_phi0_deg": {:?}, "mu": {mu:?}}}]}}"#,
+        -l, -d
+    );
+    (json, d)
+}
+
+#[test]
+fn theorem2_within_rounding_says_at_the_boundary_with_its_bound_in_text_and_json() {
+    let (scene, _) = theorem2_boundary_scene();
+    let out = check("theorem2-boundary.json", &scene, "text");
+    let v: serde_json::Value =
+        serde_json::from_str(&check("theorem2-boundary.json", &scene, "json")).unwrap();
+    let rep = &v["report"];
+    // The bound the model gives for (51)'s factor at θ = 0, where its
+    // minimum is: the JSON carries it to the last digit, the text to 3.
+    let model = softgrasp_model::Scene::from_json(&scene).unwrap();
+    for (i, c) in model.grasp().contacts().iter().enumerate() {
+        let want =
+            softgrasp_model::stability::theorem2_lhs_rounding_bound(c, &c.state(0.0)).unwrap();
+        let t2 = &rep["theorem2_condition"][i];
+        assert_eq!(t2["verdict"], "at_boundary", "{t2}");
+        assert_eq!(t2["evidence"]["at_theta_rad"], 0.0, "{t2}");
+        // serde_json's default reader may land one ulp off the 17 digits.
+        let got = t2["rounding_bound"].as_f64().unwrap();
+        assert!(
+            (got - want).abs() <= 2.0 * f64::EPSILON * want,
+            "{t2}: {want}"
+        );
+        let min = t2["evidence"]["min_lhs"].as_f64().unwrap();
+        assert!(min.abs() <= want, "{min} beyond {want}");
+        let line = out
+            .lines()
+            .find(|l| l.starts_with(&format!("Theorem 2 condition (51), contact {}", i + 1)))
+            .unwrap();
+        assert!(
+            line.contains(&format!(
+                ": at the boundary, within rounding (bound {want:.2e}) over the valid range"
+            )),
+            "{line}"
+        );
+        // (12): μ = h/|l| to the last digit.
+        let c12 = &rep["condition12"][i];
+        assert_eq!(c12["verdict"], "at_boundary", "{c12}");
+        assert!(c12["rounding_bound"].as_f64().unwrap() > 0.0, "{c12}");
+    }
+    assert_eq!(rep["theorem2_applies"], false);
+    assert_eq!(rep["theorem2_at_boundary"], true);
+    let line = out.lines().find(|l| l.starts_with("Theorem 2: ")).unwrap();
+    assert!(
+        line.starts_with("Theorem 2: at the boundary, within rounding ("),
+        "{line}"
+    );
+    let line = out
+        .lines()
+        .find(|l| l.starts_with("hard finger (12), contact 1"))
+        .unwrap();
+    assert!(
+        line.contains("at the boundary, within rounding (bound "),
+        "{line}"
+    );
+}
+
+#[test]
+fn theorem2_clearly_off_its_boundary_still_fails_or_holds() {
+    // δ_φ(0) 1e-6° (1.7e-8 rad) from h/l rad moves the factor at 0 by
+    // (π²/4) l 1.7e-8 = 2.4e-6 rad²·mm, about a million times its bound.
+    let (scene, d) = theorem2_boundary_scene();
+    for (shift, word, applies) in [
+        (1e-6, "fails", "does not apply"),
+        (-1e-6, "holds", "applies"),
+    ] {
+        // Both contacts, the mirror's "-d" becoming "-(d + shift)": the
+        // grasp stays symmetric, so M(0) = 0 still.
+        let moved = scene.replace(&format!("{d:?}"), &format!("{:?}", d + shift));
+        assert_ne!(moved, scene);
+        let out = check(&format!("theorem2-off-{word}.json"), &moved, "text");
+        let line = out
+            .lines()
+            .find(|l| l.starts_with("Theorem 2 condition (51), contact 1"))
+            .unwrap();
+        assert!(
+            line.contains(&format!(": {word} over the valid range")),
+            "{line}"
+        );
+        let line = out.lines().find(|l| l.starts_with("Theorem 2: ")).unwrap();
+        assert!(line.starts_with(&format!("Theorem 2: {applies}")), "{line}");
+    }
+}
+
 /// Every key of a JSON value, at any depth.
 fn keys(v: &serde_json::Value, out: &mut Vec<String>) {
     match v {

@@ -174,6 +174,8 @@ fn verdict_rows(
     let applies = |r: &StabilityReport| {
         if r.theorem2_applies {
             "applies"
+        } else if r.theorem2_at_boundary {
+            "at the boundary, within rounding"
         } else {
             "does not apply"
         }

@@ -121,7 +121,9 @@ class Scene:
     def check(self) -> Dict[str, Any]:
         """Every condition and verdict with its numbers: the document
         ``softgrasp check --format json`` prints (keys ``scene``,
-        ``beta_deg``, ``L_mm`` and ``report``)."""
+        ``beta_deg``, ``L_mm`` and ``report``). Each verdict is
+        ``{"verdict": "holds" | "fails" | "at_boundary", "evidence": ...}``,
+        with ``"rounding_bound"`` at the boundary, within rounding."""
 
 def fit(
     delta_r: _ArrayLike,
