@@ -1,5 +1,6 @@
 //! Checks properties that hold for every valid scene, on random
-//! mirror-symmetric two-finger grasps (M(0) = 0, M odd, valid range, Lemma 1,
+//! mirror-symmetric two-finger grasps (M(0) = 0, M odd, and odd within the
+//! rounding bounds of M and of (51), valid range, Lemma 1,
 //! Theorem 2 ⇒ (5), finiteness) and on random asymmetric scenes (no panics,
 //! no NaN or infinity anywhere in a state).
 
@@ -160,6 +161,37 @@ proptest! {
         // separately (bisection to the last bit where φ or δφ cut), so to a
         // few ulps of θ.
         prop_assert!((r.hi.theta + r.lo.theta).abs() <= 1e-12 * r.width());
+    }
+
+    #[test]
+    fn mirror_grasps_are_odd_within_the_rounding_bounds(
+        common in common(),
+        c in contact(),
+        u in 0.0..0.999f64,
+    ) {
+        // With φ₁(0) ≥ 90°, 180° − φ₁(0) is exact (Sterbenz), so the mirror
+        // contact's inputs are the exact mirror of contact 1's: in exact
+        // arithmetic M(−θ) = −M(θ) and (51)'s factor of contact 2 at θ is
+        // contact 1's at −θ. The computed values differ by rounding only,
+        // which the bounds of each must cover.
+        let c = Contact { phi0_deg: c.phi0_deg.max(180.0 - c.phi0_deg), ..c };
+        let scene = mirror_scene(&common, &c);
+        let grasp = scene.grasp();
+        let r = grasp.valid_range();
+        let theta = u * r.hi.theta.min(-r.lo.theta);
+        prop_assume!(r.contains(theta) && r.contains(-theta));
+        let (plus, minus) = (grasp.moment(theta).unwrap(), grasp.moment(-theta).unwrap());
+        let bound = stability::moment_rounding_bound(grasp, theta).unwrap()
+            + stability::moment_rounding_bound(grasp, -theta).unwrap();
+        prop_assert!((plus + minus).abs() <= bound, "M({theta}) = {plus}, M(−θ) = {minus}, bound {bound}");
+        let m0 = grasp.moment(0.0).unwrap();
+        prop_assert!(m0.abs() <= stability::moment_rounding_bound(grasp, 0.0).unwrap());
+        let (k1, k2) = (&grasp.contacts()[0], &grasp.contacts()[1]);
+        let (s1, s2) = (k1.state(-theta), k2.state(theta));
+        let (b1, b2) = (k1.theorem2_lhs(&s1).unwrap(), k2.theorem2_lhs(&s2).unwrap());
+        let bound = stability::theorem2_lhs_rounding_bound(k1, &s1).unwrap()
+            + stability::theorem2_lhs_rounding_bound(k2, &s2).unwrap();
+        prop_assert!((b1 - b2).abs() <= bound, "(51): {b1} vs {b2}, bound {bound}");
     }
 
     #[test]
