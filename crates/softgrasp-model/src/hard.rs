@@ -98,12 +98,34 @@ pub struct Theorem1Evidence {
 /// contacts \[N·mm\].
 #[must_use]
 pub fn theorem1(contacts: &[HardContact]) -> Verdict<Theorem1Evidence> {
+    theorem1_with(contacts, &[])
+}
+
+/// [`theorem1`] for forces that carry rounding of their own: `force_errors`
+/// \[N\] bounds |δf_i| for each contact (missing ones are 0), as for the
+/// θ = 0 forces of a soft grasp
+/// ([`stability::force_rounding`](crate::stability::force_rounding)); the
+/// bound is [`p_dot_f_rounding_bound_with`].
+#[must_use]
+pub fn theorem1_with(contacts: &[HardContact], force_errors: &[f64]) -> Verdict<Theorem1Evidence> {
     let s = sum_p_dot_f(contacts);
-    let bound = p_dot_f_rounding_bound(contacts);
+    let bound = p_dot_f_rounding_bound_with(contacts, force_errors);
     Verdict::from_margins(
         &[Margin { margin: s, bound }],
         Theorem1Evidence { sum_p_dot_f: s },
     )
+}
+
+/// [`p_dot_f_rounding_bound`] plus Σ |p_i| e_i for forces known to within
+/// e_i = `force_errors[i]` \[N\] (missing ones are 0).
+#[must_use]
+pub fn p_dot_f_rounding_bound_with(contacts: &[HardContact], force_errors: &[f64]) -> f64 {
+    let propagated: f64 = contacts
+        .iter()
+        .zip(force_errors)
+        .map(|(c, e)| c.point.norm() * e)
+        .sum();
+    p_dot_f_rounding_bound(contacts) + propagated
 }
 
 /// A bound on the rounding error \[N·mm\] of Σ p_iᵀ f_i over `contacts` (one
@@ -111,8 +133,12 @@ pub fn theorem1(contacts: &[HardContact]) -> Verdict<Theorem1Evidence> {
 ///
 /// Why this bound: a sum of 2n products has rounding at most
 /// 2n u Σ(|p_x f_x| + |p_y f_y|) to first order (u = [`UNIT_ROUNDOFF`]); the
-/// forces and points themselves carry a few u each from (13)–(14) and the
-/// face geometry, hence (2n + 8) u Σ(|p_x f_x| + |p_y f_y|).
+/// points p_i = h n_i + l t_i and the forces' components along n_i and t_i
+/// carry a few u each from the face's normal (the cosine and sine of its
+/// angle) and the products, hence (2n + 8) u Σ(|p_x f_x| + |p_y f_y|). This
+/// takes the forces' magnitudes as exact; forces computed with rounding of
+/// their own, as the θ = 0 forces of a soft grasp, add Σ |p_i| e_i
+/// ([`p_dot_f_rounding_bound_with`]).
 #[must_use]
 pub fn p_dot_f_rounding_bound(contacts: &[HardContact]) -> f64 {
     let terms: f64 = contacts
@@ -132,17 +158,31 @@ pub struct Condition10Evidence {
 /// The sufficient condition (10): p_iᵀ f_i > 0 for every contact. A
 /// contact whose p_iᵀ f_i lies within its rounding bound of 0
 /// ([`p_dot_f_rounding_bound`] of that contact, 10u (|p_x f_x| + |p_y f_y|)
-/// \[N·mm\]) makes the verdict [`Verdict::AtBoundary`] unless another
-/// contact fails; the bound given is that of the first such contact.
+/// \[N·mm\], plus |p_i| e_i in [`condition10_with`]) makes the verdict
+/// [`Verdict::AtBoundary`] unless another contact fails; the bound given is
+/// that of the first such contact.
 #[must_use]
 pub fn condition10(contacts: &[HardContact]) -> Verdict<Condition10Evidence> {
+    condition10_with(contacts, &[])
+}
+
+/// [`condition10`] for forces known to within `force_errors` \[N\] each (see
+/// [`theorem1_with`]).
+#[must_use]
+pub fn condition10_with(
+    contacts: &[HardContact],
+    force_errors: &[f64],
+) -> Verdict<Condition10Evidence> {
     let p_dot_f: Vec<f64> = contacts.iter().map(|c| c.point.dot(c.force)).collect();
     let margins: Vec<Margin> = contacts
         .iter()
-        .zip(&p_dot_f)
-        .map(|(c, &margin)| Margin {
-            margin,
-            bound: p_dot_f_rounding_bound(std::slice::from_ref(c)),
+        .enumerate()
+        .map(|(i, c)| Margin {
+            margin: p_dot_f[i],
+            bound: p_dot_f_rounding_bound_with(
+                std::slice::from_ref(c),
+                force_errors.get(i..=i).unwrap_or(&[]),
+            ),
         })
         .collect();
     Verdict::from_margins(&margins, Condition10Evidence { p_dot_f })
@@ -176,6 +216,19 @@ pub struct FrictionConeEvidence {
 /// inequality \[N\].
 #[must_use]
 pub fn friction_cone(force: Vec2, normal: Vec2, mu: f64) -> Verdict<FrictionConeEvidence> {
+    friction_cone_with(force, normal, mu, 0.0)
+}
+
+/// [`friction_cone`] for a force known to within `force_error` \[N\]
+/// (|δf| ≤ it, see [`theorem1_with`]): it moves f·e_n and f·t by as much,
+/// so the bounds grow by `force_error` and (μ + 1) `force_error`.
+#[must_use]
+pub fn friction_cone_with(
+    force: Vec2,
+    normal: Vec2,
+    mu: f64,
+    force_error: f64,
+) -> Verdict<FrictionConeEvidence> {
     let e_n = -normal;
     let f_n = force.dot(e_n);
     let f_t = force.dot(normal.perp());
@@ -187,11 +240,11 @@ pub fn friction_cone(force: Vec2, normal: Vec2, mu: f64) -> Verdict<FrictionCone
         &[
             Margin {
                 margin: f_n,
-                bound: u10 * n_terms,
+                bound: u10 * n_terms + force_error,
             },
             Margin {
                 margin: mu * f_n - f_t.abs(),
-                bound: u10 * (mu * n_terms + t_terms),
+                bound: u10 * (mu * n_terms + t_terms) + (mu + 1.0) * force_error,
             },
         ],
         FrictionConeEvidence {

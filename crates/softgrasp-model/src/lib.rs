@@ -193,12 +193,18 @@
 //! | (51) of Theorem 2 ([`stability::theorem2_condition`]) | the smallest braced factor over the samples | [`stability::theorem2_lhs_rounding_bound`] at that sample | rad²·mm |
 //! | Theorem 2 itself ([`stability::StabilityReport::theorem2_at_boundary`]) | M(0) = 0, Lemma 1 and (51) | at the boundary when none fails and one of Lemma 1, (51) is | – |
 //! | (5) ([`stability::moment_stability`]) | −max M(θ)/θ over the samples | [`stability::moment_rounding_bound`] / \|θ\| at that sample | N·mm/rad |
-//! | Theorem 1, (9) ([`hard::theorem1`]) | Σ p_iᵀ f_i | [`hard::p_dot_f_rounding_bound`], (2n + 8) u Σ(\|p_x f_x\| + \|p_y f_y\|) | N·mm |
-//! | (10) ([`hard::condition10`]) | each p_iᵀ f_i | the same bound of one contact, 10u (\|p_x f_x\| + \|p_y f_y\|) | N·mm |
+//! | Theorem 1, (9) ([`hard::theorem1_with`]) | Σ p_iᵀ f_i | [`hard::p_dot_f_rounding_bound_with`], (2n + 8) u Σ(\|p_x f_x\| + \|p_y f_y\|) + Σ \|p_i\| e_i | N·mm |
+//! | (10) ([`hard::condition10_with`]) | each p_iᵀ f_i | the same bound of one contact | N·mm |
 //! | (12) ([`hard::condition12`]) | μ − h/\|l\| | 2u h/\|l\| | – |
-//! | friction cone (1) ([`hard::friction_cone`]) | f·e_n and μ f·e_n − \|f·t\| | 10u times the sum of the absolute values of their products | N |
+//! | friction cone (1) ([`hard::friction_cone_with`]) | f·e_n and μ f·e_n − \|f·t\| | 10u times the sum of the absolute values of their products, + e_i and (μ + 1) e_i | N |
 //!
-//! (u = [`verdict::UNIT_ROUNDOFF`].) Lemma 2 has no such state: h / r_a of
+//! e_i \[N\] bounds the rounding of contact i's θ = 0 force, twice
+//! [`stability::force_rounding`] (F_r's and F_φ's errors) at the preload:
+//! the hard-finger verdicts of a soft grasp judge forces that (13)–(14)
+//! computed. Given forces ([`hard::theorem1`] and the other functions
+//! without `_with`) are taken as exact. u = [`verdict::UNIT_ROUNDOFF`].
+//!
+//! Lemma 2 has no such state: h / r_a of
 //! two positive numbers is positive in `f64` as it is in exact arithmetic,
 //! so rounding cannot decide it ([`stability::lemma2`]). M(0) = 0 in
 //! Theorem 2 is judged with [`stability::BALANCE_TOLERANCE`], far above

@@ -317,23 +317,52 @@ pub fn theorem2_lhs_rounding_bound(contact: &SoftContact, state: &ContactState) 
     bound.is_finite().then_some(bound)
 }
 
+/// Bounds on the rounding errors \[N\] of F_r and F_φ at `state` (a state of
+/// `contact` from [`SoftContact::state`]) as (13)–(14) compute them, to
+/// first order; `None` where F_φ or the state's errors are undefined, and
+/// (0, 0) for a lost contact, whose forces are exactly 0.
+///
+/// Why these bounds: F_r = k_r π δ_r² carries 5u F_r of its own arithmetic
+/// (π stored to u) and 2 k_r π δ_r e(δ_r), with e(δ_r) = e(r_a) + u δ_r;
+/// F_φ = (2/3) k_φ π r³ δ_φ / (w r_a) carries u (14 + φπ/w) |F_φ| (the
+/// constant 7u, w as in [`theorem2_lhs_rounding_bound`], the recomputed
+/// r_a = r − δ_r and the products) and, through its partial derivatives,
+/// |F_φ (π − 2φ)/w| e(φ) + (2/3) k_φ π r³ / (w r_a) e(δ_φ) +
+/// |F_φ/r_a| (e(r_a) + u δ_r), the state's errors of [`state_rounding`].
+#[must_use]
+pub fn force_rounding(contact: &SoftContact, state: &ContactState) -> Option<(f64, f64)> {
+    if state.delta_r <= 0.0 {
+        return Some((0.0, 0.0));
+    }
+    let u = UNIT_ROUNDOFF;
+    let pi = std::f64::consts::PI;
+    let e = state_rounding(contact, state)?;
+    let phi = state.phi?;
+    let f_phi = state.f_phi?;
+    let ft = &contact.setup().fingertip;
+    let w = phi * (pi - phi);
+    let e_dr = e.r_a + u * state.delta_r;
+    let e_fr = 5.0 * u * state.f_r + 2.0 * ft.k_r * pi * state.delta_r * e_dr;
+    // ∂F_φ/∂δ_φ = (2/3) k_φ π r³ / (w r_a), whatever δ_φ.
+    let dfphi_ddphi = ft.shear_coefficient() / (w * state.r_a);
+    let e_fphi = u * (14.0 + phi.abs() * pi / w) * f_phi.abs()
+        + (f_phi * (pi - 2.0 * phi) / w).abs() * e.phi
+        + dfphi_ddphi.abs() * e.delta_phi
+        + (f_phi / state.r_a).abs() * e_dr;
+    (e_fr.is_finite() && e_fphi.is_finite()).then_some((e_fr, e_fphi))
+}
+
 /// A bound on the rounding error \[N·mm\] of M(θ) as [`Grasp::moment`]
 /// computes it; `None` where M or a state's error is undefined.
 ///
-/// Why this bound: each contact adds T = lever F_r − h F_φ. F_r = k_r π δ_r²
-/// carries 5u F_r of its own arithmetic (π stored to u) and 2 k_r π δ_r e(δ_r),
-/// with e(δ_r) = e(r_a) + u δ_r; F_φ = (2/3) k_φ π r³ δ_φ / (w r_a) carries
-/// u (14 + φπ/w) |F_φ| (the constant 7u, w as in
-/// [`theorem2_lhs_rounding_bound`], the recomputed r_a = r − δ_r and the
-/// products) and, through its partial derivatives,
-/// |F_φ (π − 2φ)/w| e(φ) + (2/3) k_φ π r³ / (w r_a) e(δ_φ) +
-/// |F_φ/r_a| (e(r_a) + u δ_r), the state's errors of [`state_rounding`]. The two products add u |lever F_r| + u h |F_φ|, and
+/// Why this bound: each contact adds T = lever F_r − h F_φ, with the
+/// forces' errors of [`force_rounding`] and the lever's of
+/// [`state_rounding`]; the two products add u |lever F_r| + u h |F_φ|, and
 /// the 2n terms' sums at most 2n u Σ|terms|. The sum, doubled for the
 /// second-order terms, is the bound.
 #[must_use]
 pub fn moment_rounding_bound(grasp: &Grasp, theta: f64) -> Option<f64> {
     let u = UNIT_ROUNDOFF;
-    let pi = std::f64::consts::PI;
     let n = grasp.contacts().len() as f64;
     let (mut err, mut terms) = (0.0, 0.0);
     for c in grasp.contacts() {
@@ -343,19 +372,9 @@ pub fn moment_rounding_bound(grasp: &Grasp, theta: f64) -> Option<f64> {
             continue;
         }
         let e = state_rounding(c, &s)?;
-        let phi = s.phi?;
-        let f_phi = s.f_phi?;
-        let ft = &c.setup().fingertip;
+        let (e_fr, e_fphi) = force_rounding(c, &s)?;
         let h = c.setup().h;
-        let w = phi * (pi - phi);
-        let e_dr = e.r_a + u * s.delta_r;
-        let e_fr = 5.0 * u * s.f_r + 2.0 * ft.k_r * pi * s.delta_r * e_dr;
-        // ∂F_φ/∂δ_φ = (2/3) k_φ π r³ / (w r_a), whatever δ_φ.
-        let dfphi_ddphi = ft.shear_coefficient() / (w * s.r_a);
-        let e_fphi = u * (14.0 + phi.abs() * pi / w) * f_phi.abs()
-            + (f_phi * (pi - 2.0 * phi) / w).abs() * e.phi
-            + dfphi_ddphi.abs() * e.delta_phi
-            + (f_phi / s.r_a).abs() * e_dr;
+        let f_phi = s.f_phi?;
         let (t_r, t_phi) = ((s.lever * s.f_r).abs(), (h * f_phi).abs());
         err += s.f_r * e.lever + s.lever.abs() * e_fr + h * e_fphi + u * (t_r + t_phi);
         terms += t_r + t_phi;
@@ -587,9 +606,19 @@ fn report_with(grasp: &Grasp, mass: f64, search: bool) -> StabilityReport {
         .iter()
         .map(|c| hard::gamma_m(c.setup().l, c.setup().h).1)
         .collect();
+    // The θ = 0 forces carry the rounding of (13)–(14) on the state: a
+    // bound on |δf| [N] per contact, doubled for the second-order terms.
+    let force_errors: Vec<f64> = grasp
+        .contacts()
+        .iter()
+        .map(|c| force_rounding(c, &c.state(0.0)).map_or(0.0, |(r, p)| 2.0 * (r + p)))
+        .collect();
     let friction_cone = hard_contacts
         .iter()
-        .map(|c| c.mu.map(|mu| hard::friction_cone(c.force, c.normal, mu)))
+        .zip(&force_errors)
+        .map(|(c, &e)| {
+            c.mu.map(|mu| hard::friction_cone_with(c.force, c.normal, mu, e))
+        })
         .collect();
     // Theorem 2's hypotheses besides M(0) = 0: none may fail, and it
     // applies when none is at the boundary either.
@@ -613,8 +642,8 @@ fn report_with(grasp: &Grasp, mass: f64, search: bool) -> StabilityReport {
         lemma2,
         theorem2_condition: t2,
         moment_stability: moment_stability(grasp),
-        theorem1: hard::theorem1(&hard_contacts),
-        condition10: hard::condition10(&hard_contacts),
+        theorem1: hard::theorem1_with(&hard_contacts, &force_errors),
+        condition10: hard::condition10_with(&hard_contacts, &force_errors),
         condition12,
         mu_required,
         friction_cone,

@@ -7,7 +7,7 @@
 use softgrasp_model::stability::{
     self, g_rounding_bound, lemma1, moment_rounding_bound, theorem2_lhs_rounding_bound,
 };
-use softgrasp_model::{Scene, Verdict};
+use softgrasp_model::{Scene, Verdict, hard};
 
 /// r = 15, h = 50, delta_r0 = 2: r - delta_r0 + h = 63 and l = 16 give
 /// L = 65 exactly, so (r + h)/L = 1 and g(1) = (1 - q)/3 = 0.
@@ -189,4 +189,68 @@ fn the_papers_examples_are_far_from_every_rounding_bound() {
         let b = moment_rounding_bound(s.grasp(), 0.01).unwrap();
         assert!(b > 0.0 && b < 1e-9, "{name}: {b}");
     }
+}
+
+/// Example 1's geometry (l = ±50, h = 50 mm, r_a(0) = 8 mm, φ(0) = 90°)
+/// with the shear that makes the hard-finger p_iᵀ f_i vanish at each
+/// contact: on the right face p = (h, l) and f = (−F_r, −F_φ), so
+/// pᵀf = −h F_r − l F_φ = 0 for F_φ = −h F_r / l, that is
+/// δ_φ(0) = −(h/l) F_r w r_a / ((2/3) k_φ π r³) by (14), w = π²/4. The
+/// mirror contact has the same pᵀf, so (10) and (9)'s sum sit on 0.
+fn hard_boundary_scene(shift_deg: f64) -> Scene {
+    let (h, l, r_a) = (50.0f64, 50.0f64, 8.0f64);
+    let pi = std::f64::consts::PI;
+    let f_r = 0.377 * pi * 2.0 * 2.0;
+    let c = 2.0 / 3.0 * 0.166 * pi * 1000.0;
+    let d = (-(h / l) * f_r * (pi * pi / 4.0) * r_a / c).to_degrees() + shift_deg;
+    Scene::from_json(&format!(
+        r#"{{"finger": {{"radius": 10, "k_r": 0.377, "k_phi": 0.166}},
+  "object": {{"mass": 0.3, "height": 120.0, "width": 100.0}},
+  "contacts": [
+    {{"l": 50.0, "h": 50.0, "phi0_deg": 90, "delta_r0": 2, "delta_phi0_deg": {d:?}}},
+    {{"l": -50.0, "h": 50.0, "phi0_deg": 90, "delta_r0": 2, "delta_phi0_deg": {:?}}}]}}"#,
+        -d
+    ))
+    .unwrap()
+}
+
+#[test]
+fn hard_finger_verdicts_on_soft_forces_that_cancel_are_at_the_boundary_within_rounding() {
+    let scene = hard_boundary_scene(0.0);
+    let g = scene.grasp();
+    let rep = stability::report(g, scene.mass);
+    // The bound of each contact: the products' (2 + 8) u and |p| times
+    // twice the forces' rounding at θ = 0.
+    let hard = g.hard_contacts();
+    let errors: Vec<f64> = g
+        .contacts()
+        .iter()
+        .map(|c| {
+            let (r, p) = stability::force_rounding(c, &c.state(0.0)).unwrap();
+            2.0 * (r + p)
+        })
+        .collect();
+    let one = hard::p_dot_f_rounding_bound_with(&hard[..1], &errors[..1]);
+    let e10 = rep.condition10.evidence();
+    for v in &e10.p_dot_f {
+        // pᵀf = −h F_r − l F_φ of ~240 N·mm each, cancelling to rounding.
+        assert!(v.abs() <= one, "{v} beyond {one}");
+    }
+    assert_eq!(rep.condition10.at_boundary(), Some(one));
+    assert_eq!(
+        rep.theorem1.at_boundary(),
+        Some(hard::p_dot_f_rounding_bound_with(&hard, &errors))
+    );
+    // Rounding-sized: below 1e-11 of terms of ~240 N·mm.
+    assert!(one < 240.0 * 1e-11, "{one}");
+    // 1e-6° (1.7e-8 rad) more or less shear moves each pᵀf by
+    // l (2/3) k_φ π r³ / (w r_a) 1.7e-8 ≈ 1.5e-5 N·mm, a million times the
+    // bound: a larger δ_φ(0) (less negative F_φ at contact 1) makes pᵀf < 0.
+    assert!(rep_of(&hard_boundary_scene(1e-6)).condition10.fails());
+    assert!(rep_of(&hard_boundary_scene(-1e-6)).condition10.holds());
+    assert!(rep_of(&hard_boundary_scene(-1e-6)).theorem1.holds());
+}
+
+fn rep_of(scene: &Scene) -> stability::StabilityReport {
+    stability::report(scene.grasp(), scene.mass)
 }
