@@ -219,6 +219,40 @@ fn theorem2_clearly_off_its_boundary_still_fails_or_holds() {
     }
 }
 
+#[test]
+fn hard_finger_verdicts_within_rounding_say_at_the_boundary_with_their_bound() {
+    // Example 1's geometry with the shear that makes p_i.f_i = −h F_r − l F_φ
+    // vanish at each contact: F_φ = −(h/l) F_r, so by (14)
+    // δ_φ(0) = −(h/l) F_r w r_a / ((2/3) k_φ π r³), w = π²/4, r_a = 8 mm.
+    let pi = std::f64::consts::PI;
+    let f_r = 0.377 * pi * 4.0;
+    let d = (-f_r * (pi * pi / 4.0) * 8.0 / (2.0 / 3.0 * 0.166 * pi * 1000.0)).to_degrees();
+    let scene = format!(
+        r#"{{"finger": {{"radius": 10, "k_r": 0.377, "k_phi": 0.166}},
+      "object": {{"mass": 0.3, "height": 120.0, "width": 100.0}},
+      "contacts": [
+        {{"l": 50.0, "h": 50.0, "phi0_deg": 90, "delta_r0": 2, "delta_phi0_deg": {d:?}}},
+        {{"l": -50.0, "h": 50.0, "phi0_deg": 90, "delta_r0": 2, "delta_phi0_deg": {:?}}}]}}"#,
+        -d
+    );
+    let out = check("hard-boundary.json", &scene, "text");
+    for start in [
+        "hard finger, the theta = 0 forces held invariant: Theorem 1 (9) at the boundary, within rounding (bound ",
+        "hard finger (10), p_i.f_i > 0 at every contact: at the boundary, within rounding (bound ",
+    ] {
+        assert!(out.lines().any(|l| l.starts_with(start)), "{start}\n{out}");
+    }
+    let v: serde_json::Value =
+        serde_json::from_str(&check("hard-boundary.json", &scene, "json")).unwrap();
+    for key in ["theorem1", "condition10"] {
+        let r = &v["report"][key];
+        assert_eq!(r["verdict"], "at_boundary", "{r}");
+        // Rounding-sized against terms of ~240 N·mm.
+        let b = r["rounding_bound"].as_f64().unwrap();
+        assert!(b > 0.0 && b < 1e-9, "{r}");
+    }
+}
+
 /// Every key of a JSON value, at any depth.
 fn keys(v: &serde_json::Value, out: &mut Vec<String>) {
     match v {
