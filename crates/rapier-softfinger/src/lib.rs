@@ -107,6 +107,18 @@
 //!   static torque M(θ) and the contact reports are the law's. Other bodies
 //!   of the world are stepped once, as without the plugin.
 //!
+//!   Two limits are put on the solve where the linearisation cannot hold
+//!   within a step (a contact coming out of deep penetration or swept past
+//!   its fingertip's base). A spin the solve would give a body past Rapier's
+//!   cap of π/4 a step is held at the cap and the rest solved for it (a
+//!   fingertip disc on a dynamic body, of small inertia, asks for such
+//!   spins). And the kinetic energy the soft load gives an island in a step
+//!   is at most the smaller of its contacts' elastic energy and the
+//!   linearised load's work over the step; beyond, the soft part of the
+//!   velocity change is scaled down to it. A grasp within its contacts'
+//!   linear range spins far below the cap and gains about that work or
+//!   less, and its steps are left all but untouched.
+//!
 //!   The solve treats every dynamic body in soft contact as free: it knows
 //!   nothing of Rapier's joints. A dynamic finger on a joint (a gripper's jaw
 //!   on a prismatic joint with a motor, say) would be given a velocity that

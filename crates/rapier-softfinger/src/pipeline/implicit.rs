@@ -28,6 +28,16 @@
 //! step's. Where a contact is driven far past its linearisation within the
 //! step and the solve would amplify (see `guarded`), the diagonal of each
 //! coordinate's positive stiffness is solved instead.
+//!
+//! Two things the linear solve cannot see are then put in. Rapier cuts every
+//! body's spin to π/4 a step: a spin the solution takes past that is held
+//! there and the island solved again (`hold_spins`), so that the linear
+//! velocities are those of the turn Rapier makes. And the island's kinetic
+//! energy may gain no more than the smaller of its contacts' elastic energy
+//! and the linearised load's work over the step (`within_budget`): backward
+//! Euler never gains more where its linearisation holds, and where a contact
+//! leaves it within the step (out of deep penetration, past the fingertip's
+//! base) the soft part of the velocity change is scaled down to the budget.
 
 // Frame-carrying names keep the frame letters upper case, as in the evaluation.
 #![allow(non_snake_case)]
@@ -39,12 +49,16 @@ use super::frame::Frame;
 use super::state::{BodyRows, DOF, ImplicitScratch, Loads, Scratch};
 use crate::convert::{f, v64};
 use crate::rapier::prelude::*;
+use crate::report::ContactReport;
 use softgrasp_model::Vec2;
 
 /// Step of the central differences, as a fraction of the fingertip radius
 /// (and of the lever, for rotations): small against δ_r and the contact's
 /// curvature, large against the rounding of the poses.
 const DIFFERENCE_FRACTION: f64 = 1e-4;
+
+/// A block of J: ∂G_row/∂q_col by (row load, column load), row-major.
+type Block = (u32, u32, [f64; DOF * DOF]);
 
 /// The load index of a frame's body if this step loads it and it is dynamic.
 fn dynamic_load(frame: &Frame, loads: &Loads, stamp: u32) -> Option<u32> {
@@ -95,8 +109,17 @@ impl SoftFingerPipeline {
         work.parent.clear();
         work.parent.extend(0..n as u32);
         work.blocks.clear();
+        work.stored.clear();
+        work.stored.resize(n, 0.0);
         self.differentiate(scratch, world, clock, &mut work);
         read_bodies(&scratch.loads, world.bodies, gravity, &mut work.bodies);
+        work.spin_capped.clear();
+        work.spin_capped.extend(scratch.loads.loads.iter().map(|l| {
+            world
+                .bodies
+                .get(l.body)
+                .is_some_and(|b| !b.is_fast_rotation_allowed())
+        }));
 
         solve_islands(&mut work, &mut scratch.loads, clock);
         scratch.implicit = work;
@@ -140,6 +163,8 @@ impl SoftFingerPipeline {
             if load_O.is_none() && load_F.is_none() {
                 continue;
             }
+            let energy = stored_energy(rep) * 1e-3 / (ctx.meters_per_unit * ctx.meters_per_unit);
+            work.stored[load_O.or(load_F).unwrap_or(0) as usize] += energy;
             let h = DIFFERENCE_FRACTION * ctx.fingers[st.fi as usize].fingertip.radius * ctx.inv_mm;
             let p_WP = v64(rep.point);
             let sides = [(load_O, frame_O, true), (load_F, frame_F, false)];
@@ -248,6 +273,10 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
         explicit,
         diagonal,
         bodies,
+        stored,
+        spin_capped,
+        a0,
+        b0,
     } = work;
     let body_index = |i: usize| loads.loads[i].body.0.into_raw_parts().0;
     first.clear();
@@ -327,9 +356,33 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
             let g = [l.force.x, l.force.y, l.torque];
             explicit.extend((0..DOF).map(|k| dt * (w[k] * g[k] + a_ext[k])));
         }
-        next_block += island_blocks;
         let members = &order[start..end];
-        if solve(a, b, m) && guarded(b, explicit, diagonal, members, bodies) {
+        let island_blocks = &block_order[next_block..next_block + island_blocks];
+        next_block += island_blocks.len();
+        a0.clear();
+        a0.extend_from_slice(a);
+        b0.clear();
+        b0.extend_from_slice(b);
+        let mut ok = solve(a, b, m) && guarded(b, explicit, diagonal, members, bodies);
+        if ok && hold_spins(b, a0, b0, members, bodies, spin_capped, dt) {
+            a.copy_from_slice(a0);
+            b.copy_from_slice(b0);
+            ok = solve(a, b, m) && guarded(b, explicit, diagonal, members, bodies);
+        }
+        if ok {
+            let stored: f64 = members.iter().map(|&(_, _, i)| stored[i as usize]).sum();
+            let step = Island {
+                members,
+                bodies,
+                place,
+                loads,
+                dt,
+                lag,
+            };
+            let work = step.linear_work(b, island_blocks, blocks);
+            ok = within_budget(b, &step, stored.min(work.max(0.0)));
+        }
+        if ok {
             for (j, &(_, _, i)) in order[start..end].iter().enumerate() {
                 let cancel = bodies[i as usize][3];
                 let l = &mut loads.loads[i as usize];
@@ -341,6 +394,150 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
         }
         start = end;
     }
+}
+
+/// Rapier's cap on a body's turn per step, π/4 (its solver's `MAX_ROTATION`,
+/// for bodies that do not allow fast rotation), held a little inside so that
+/// a spin held at it passes Rapier's own rounding of it uncut.
+const SPIN_CAP: f64 = std::f64::consts::FRAC_PI_4 * (1.0 - 1e-6);
+
+/// The elastic energy \[N·mm\] a contact holds: F_r δ_r / 3 of the radial
+/// law (13) (F_r = k_r π δ_r², integrated over δ_r), and ½ F_φ r_a δ_φ of
+/// the shear (14), linear in the arc r_a δ_φ at the contact's φ and r_a.
+fn stored_energy(rep: &ContactReport) -> f64 {
+    let radial = rep.f_r * rep.delta_r.max(0.0) / 3.0;
+    let shear = 0.5 * rep.f_phi * rep.delta_phi * rep.r_a.max(0.0);
+    radial + shear.max(0.0)
+}
+
+/// Sets up the solve again with every spin that the solution `dv` takes past
+/// Rapier's cap held at the cap, and returns whether there was one.
+///
+/// Rapier cuts each body's angular velocity to π/4 per step (unless the body
+/// allows fast rotation) within its step. A fingertip disc on a dynamic body
+/// has a small moment of inertia: its shear can ask for a turn of radians in
+/// one step, which Rapier then cuts, while the linear change of velocity was
+/// solved for the turn that relieved the shear. The bodies then leave with
+/// the linear velocity of a shear released, and the shear is still there the
+/// next step: the hostile worlds at 60 Hz gained energy step after step so.
+/// With the spin held at the cap (its row of the system replaced by Δω =
+/// ±cap − ω), the rest of the island is solved for the turn Rapier makes.
+fn hold_spins(
+    dv: &[f64],
+    a: &mut [f64],
+    b: &mut [f64],
+    members: &[(u32, u32, u32)],
+    bodies: &[BodyRows],
+    spin_capped: &[bool],
+    dt: f64,
+) -> bool {
+    let m = b.len();
+    let cap = SPIN_CAP / dt;
+    let mut held = false;
+    for (j, &(_, _, i)) in members.iter().enumerate() {
+        let [w, v, _, _] = bodies[i as usize];
+        let r = DOF * j + 2;
+        let spin = v[2] + dv[r];
+        if w[2] > 0.0 && spin_capped[i as usize] && spin.abs() > cap {
+            a[r * m..r * m + m].fill(0.0);
+            a[r * m + r] = 1.0;
+            b[r] = cap.copysign(spin) - v[2];
+            held = true;
+        }
+    }
+    held
+}
+
+/// One island's bodies as the energy budget reads them.
+struct Island<'a> {
+    members: &'a [(u32, u32, u32)],
+    bodies: &'a [BodyRows],
+    place: &'a [u32],
+    loads: &'a Loads,
+    dt: f64,
+    lag: f64,
+}
+
+impl Island<'_> {
+    /// The work \[world units\] of the linearised soft load G + J Δq over the
+    /// step's displacement from where the contacts were evaluated, Δq =
+    /// dt ((1 − α) v + dv): G·Δq + ½ Δqᵀ J Δq.
+    fn linear_work(&self, dv: &[f64], island_blocks: &[(u32, u32)], blocks: &[Block]) -> f64 {
+        let dq = |i: u32, k: usize| {
+            let [w, v, _, _] = self.bodies[i as usize];
+            let at = DOF * self.place[i as usize] as usize + k;
+            if w[k] > 0.0 {
+                self.dt * (self.lag * v[k] + dv[at])
+            } else {
+                0.0
+            }
+        };
+        let mut work = 0.0;
+        for &(_, _, i) in self.members {
+            let l = &self.loads.loads[i as usize];
+            let g = [l.force.x, l.force.y, l.torque];
+            work += (0..DOF).map(|k| g[k] * dq(i, k)).sum::<f64>();
+        }
+        for &(_, k) in island_blocks {
+            let (row, col, ref d) = blocks[k as usize];
+            for r in 0..DOF {
+                for c in 0..DOF {
+                    work += 0.5 * dq(row, r) * d[r * DOF + c] * dq(col, c);
+                }
+            }
+        }
+        work
+    }
+}
+
+/// Holds the island's kinetic energy after the step to what its start, its
+/// external load and the soft load can give, ½ ‖v + dv‖²_M ≤ ½ ‖v + dt
+/// a_ext‖²_M + `budget`, the budget being the smaller of the contacts'
+/// elastic energy (all a spring can give back) and the linearised load's work
+/// over the step (what backward Euler, dissipative where the stiffness is
+/// positive, gives at most). Where the solve gives more, its soft part d =
+/// dv − dt a_ext is scaled by the largest s ∈ [0, 1) that keeps the bound (s
+/// = 0 always does: the bodies then move with the external load alone).
+///
+/// Backward Euler gives more only where its linearisation fails within the
+/// step: a contact that comes out of deep penetration with its shear law
+/// switched on, a shear swept past the fingertip's base, a stiffness so
+/// large (r_a → 0) that the solve's answer is an artefact of rounding. The
+/// hostile worlds at 60 Hz found each of these launching bodies with tens to
+/// thousands of joules from a contact that held a joule. Returns false only
+/// where nothing is finite.
+fn within_budget(dv: &mut [f64], island: &Island, budget: f64) -> bool {
+    let dt = island.dt;
+    // |d|² and u0·d with u0 = v + dt a_ext, in the mass norm.
+    let (mut dd, mut ud) = (0.0, 0.0);
+    for (j, &(_, _, i)) in island.members.iter().enumerate() {
+        let [w, v, a_ext, _] = island.bodies[i as usize];
+        for k in 0..DOF {
+            if w[k] > 0.0 {
+                let d = dv[DOF * j + k] - dt * a_ext[k];
+                dd += d * d / w[k];
+                ud += (v[k] + dt * a_ext[k]) * d / w[k];
+            }
+        }
+    }
+    if 0.5 * dd + ud <= budget {
+        return true;
+    }
+    // The larger root of ½ s² |d|² + s u0·d = budget (≥ 0, as budget ≥ 0).
+    let s = (-ud + (ud * ud + 2.0 * budget * dd).sqrt()) / dd;
+    let s = if s.is_finite() {
+        s.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    for (j, &(_, _, i)) in island.members.iter().enumerate() {
+        let a_ext = island.bodies[i as usize][2];
+        for k in 0..DOF {
+            let x = &mut dv[DOF * j + k];
+            *x = dt * a_ext[k] + s * (*x - dt * a_ext[k]);
+        }
+    }
+    dv.iter().all(|x| x.is_finite())
 }
 
 /// Keeps the island's velocity change `dv` if it gives no more kinetic
@@ -429,6 +626,82 @@ mod tests {
             [(0, 0, 0)],
             [[[0.5, 0.5, 2.0], [0.0; DOF], [0.0; DOF], [0.0; DOF]]],
         )
+    }
+
+    #[test]
+    fn a_velocity_change_beyond_the_budget_keeps_its_external_part_and_the_budget() {
+        let (members, mut bodies) = one_body();
+        // Moving at 1 m/s in x, falling under gravity.
+        bodies[0][1] = [1.0, 0.0, 0.0];
+        bodies[0][2] = [0.0, -9.81, 0.0];
+        let dt = 0.01;
+        let island = Island {
+            members: &members,
+            bodies: &bodies,
+            place: &[0],
+            loads: &Loads::default(),
+            dt,
+            lag: 1.0,
+        };
+        // Within: the soft part d = (0.1, 0, 0) gains ½ (0.01 + 2 · 0.1) · 2 = 0.21 J.
+        let mut dv = [0.1, -9.81 * dt, 0.0];
+        assert!(within_budget(&mut dv, &island, 0.25));
+        assert_eq!(dv, [0.1, -9.81 * dt, 0.0]);
+        // Beyond a budget of 0.1025 J: ½ s² |d|² + s u0·d = 0.1025 with |d|²
+        // = 0.02 kg·m²/s² and u0·d = 0.2 gives s = 0.5.
+        let mut dv = [0.1, -9.81 * dt, 0.0];
+        assert!(within_budget(&mut dv, &island, 0.1025));
+        let s = (-0.2 + (0.04 + 2.0 * 0.1025 * 0.02f64).sqrt()) / 0.02;
+        assert!((s - 0.5).abs() < 1e-12, "{s}");
+        assert!((dv[0] - 0.1 * s).abs() < 1e-15 && dv[1] == -9.81 * dt && dv[2] == 0.0);
+        // No budget: only the external part is left.
+        let mut dv = [0.1, -9.81 * dt, 0.0];
+        assert!(within_budget(&mut dv, &island, 0.0));
+        assert_eq!(dv, [0.0, -9.81 * dt, 0.0]);
+    }
+
+    #[test]
+    fn a_spin_past_rapiers_cap_is_held_at_the_cap() {
+        let (members, mut bodies) = one_body();
+        bodies[0][1] = [0.0, 0.0, 10.0];
+        let dt = 1.0 / 60.0;
+        let cap = SPIN_CAP / dt;
+        let (mut a, mut b) = ([2.0; DOF * DOF], [1.0; DOF]);
+        // Within the cap: nothing held.
+        assert!(!hold_spins(
+            &[0.0, 0.0, 30.0],
+            &mut a,
+            &mut b,
+            &members,
+            &bodies,
+            &[true],
+            dt
+        ));
+        assert_eq!((a, b), ([2.0; DOF * DOF], [1.0; DOF]));
+        // Past it, unless the body may spin fast: its row pins Δω = −cap − ω.
+        assert!(!hold_spins(
+            &[0.0, 0.0, -100.0],
+            &mut a,
+            &mut b,
+            &members,
+            &bodies,
+            &[false],
+            dt
+        ));
+        assert!(hold_spins(
+            &[0.0, 0.0, -100.0],
+            &mut a,
+            &mut b,
+            &members,
+            &bodies,
+            &[true],
+            dt
+        ));
+        assert_eq!(a[2 * DOF..], [0.0, 0.0, 1.0]);
+        assert_eq!(a[..2 * DOF], [2.0; 2 * DOF]);
+        assert_eq!(b, [1.0, 1.0, -cap - 10.0]);
+        // Rapier's cap, π/4 a step, is 47.1 rad/s at 60 Hz.
+        assert!((cap - 15.0 * std::f64::consts::PI).abs() < 1e-4, "{cap}");
     }
 
     #[test]

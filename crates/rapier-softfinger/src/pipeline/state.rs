@@ -192,4 +192,13 @@ pub(super) struct ImplicitScratch {
     /// Per load: W, v, a_ext and the load that cancels gravity and the
     /// user's force (world units), each (x, y, θ).
     pub(super) bodies: Vec<BodyRows>,
+    /// Per load: the elastic energy (world units) of the contacts counted
+    /// with it, for its island's energy budget.
+    pub(super) stored: Vec<f64>,
+    /// Per load: whether Rapier caps the body's spin (it does unless the
+    /// body allows fast rotation).
+    pub(super) spin_capped: Vec<bool>,
+    /// The island's matrix and right-hand side before the elimination.
+    pub(super) a0: Vec<f64>,
+    pub(super) b0: Vec<f64>,
 }
