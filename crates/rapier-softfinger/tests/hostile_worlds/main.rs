@@ -343,16 +343,23 @@ fn random_worlds_stay_finite_and_account_for_every_contact() {
 }
 
 /// The random worlds at a game's 60 Hz, where most steps are stiff and the
-/// soft load is implicit: every step finite, and objects inside the walls as
-/// at any dt. The energy of the cases where nothing but kicks puts any in (no
-/// kinematic or blinking finger; half the cases are made so) is followed and
-/// reported, not held to a bound: the law's shear near a fingertip's base is
-/// not conservative, and fingers placed inside objects or aimed at their base
-/// put in what no budget of the case's own counts. In 1500 cases, the
-/// implicit step's energy kept growing into the second half of a run in 5 of
-/// 803 followed cases and no object left the walls; the split step (the
-/// undamped law at dt/k) on the same kind of worlds: 24 of 832, and 396
-/// object-steps outside.
+/// soft load is implicit: every step finite, objects inside the walls as at
+/// any dt, and the energy bounded. The energy of the cases where nothing but
+/// kicks puts any in (no kinematic or blinking finger; half the cases are
+/// made so) is followed and held to [`world::EnergyBound`]: never above its
+/// start, the contacts' elastic energy at the start, the kicks and Rapier's
+/// own gains, by more than a tenth of a joule.
+///
+/// In runs of 2000 cases (six seeds), before the stiff step held spins to Rapier's cap and its
+/// kinetic energy to the soft load's budget, 17 to 23 of about 1100 followed
+/// cases left that bound, by up to 60 kJ (a fingertip disc spun past the
+/// cap, contacts out of deep penetration or past their base), and 8 to 18
+/// kept growing into the second half of the run; now 0 to 2 leave it (a
+/// late contact's preset shear, a shear switched on as its contact leaves
+/// deep penetration) and 1 to 6 keep growing, by less. One in 100, and one
+/// for a short run, tells the two apart. The split step (the undamped law at
+/// dt/k) on the same worlds (three seeds): 58 to 63 of 1100 leave the bound,
+/// 27 to 38 keep growing, and up to 397 object-steps are outside.
 #[test]
 fn random_worlds_at_sixty_hertz_stay_finite_and_inside() {
     let cases = env_usize("SOFTFINGER_HOSTILE_CASES", 24);
@@ -395,6 +402,7 @@ fn random_worlds_at_sixty_hertz_stay_finite_and_inside() {
         // As at any dt (see the random worlds above): one object-step in
         // 10 000 outside tells a launched object from the walls' soft give.
         assert!(t.outside * 10_000 <= t.object_steps, "{t:?}");
+        assert!(t.energy_exceeded <= 1 + t.energy_cases / 100, "{t:?}");
     }
 }
 

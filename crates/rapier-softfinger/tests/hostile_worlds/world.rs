@@ -427,6 +427,9 @@ pub(super) struct Coverage {
     /// exceeds that of the first half plus the second half's kicks: energy
     /// that keeps growing, as an unstable step's does.
     pub(super) energy_kept_growing: usize,
+    /// Followed cases whose energy ever exceeded its bound (see
+    /// [`EnergyBound`]).
+    pub(super) energy_exceeded: usize,
 }
 
 /// The kinetic and gravity energy of every dynamic body \[J\] (the contacts'
@@ -448,6 +451,78 @@ pub(super) fn energy(run: &Run) -> f64 {
         .sum()
 }
 
+/// The elastic energy the soft contacts hold \[J\], from their reports: F_r
+/// δ_r / 3 of the radial law (13) (∫ k_r π δ_r² dδ_r) and ½ F_φ r_a δ_φ of the
+/// shear (14), linear in the arc r_a δ_φ (the reports' N and mm give mJ).
+pub(super) fn contact_energy(run: &Run) -> f64 {
+    run.soft
+        .reports()
+        .iter()
+        .map(|c| {
+            let shear = 0.5 * c.f_phi * c.delta_phi * c.r_a.max(0.0);
+            1e-3 * (c.f_r * c.delta_r.max(0.0) / 3.0 + shear.max(0.0))
+        })
+        .sum()
+}
+
+/// What bounds a followed case's energy (kinetic and gravity, [`energy`])
+/// after its start: E ≤ E₀ + U₀ + K + R + [`ENERGY_TOLERANCE`], with E₀ and
+/// U₀ the largest energy and contact elastic energy ([`contact_energy`]) over
+/// the start ([`START_STEPS`]), K what the kicks gave and R what the steps
+/// without any soft contact gained (Rapier's own: its CCD stops a body at a
+/// wall's time of impact with its speed kept for the step, which lifts its
+/// energy by up to m g v dt, and its rigid contacts between objects).
+///
+/// The soft contacts are elastic springs that a stiff step damps: all they
+/// can give the bodies is what they held at the start, and what a kick or a
+/// wall gives in between. The law is not exactly conservative (the shear of
+/// (14) depends on where the contact has rolled), and a contact that starts
+/// late brings its preset shear (`initial_shear`) in: what this leaves over
+/// is small, and counted by [`Coverage::energy_exceeded`].
+#[derive(Clone, Copy, Debug)]
+pub(super) struct EnergyBound {
+    start: f64,
+    stored: f64,
+    rapier: f64,
+    last: f64,
+    /// Whether the last step reported a soft contact.
+    touched: bool,
+}
+
+/// Slack of [`EnergyBound`] \[J\]: twice the largest excess (0.05 J) left by
+/// the cases within it, in 6 500 followed cases of 400 steps at 60 Hz; every
+/// case beyond it exceeded its bound by 0.3 J or more, in one of the ways
+/// named above.
+pub(super) const ENERGY_TOLERANCE: f64 = 0.1;
+
+impl EnergyBound {
+    pub(super) fn new() -> Self {
+        Self {
+            start: f64::MIN,
+            stored: 0.0,
+            rapier: 0.0,
+            last: 0.0,
+            touched: true,
+        }
+    }
+
+    /// Takes the energy `e` after `step` and the kicks' `kick` of it (the
+    /// energy they gave just before it); whether the bound still holds.
+    pub(super) fn holds(&mut self, run: &Run, step: usize, e: f64, kick: f64, kicked: f64) -> bool {
+        let touched = !run.soft.reports().is_empty();
+        if step < START_STEPS {
+            self.start = self.start.max(e);
+            self.stored = self.stored.max(contact_energy(run));
+        } else if !touched && !self.touched {
+            self.rapier += (e - self.last - kick).max(0.0);
+        }
+        self.last = e;
+        self.touched = touched;
+        step < START_STEPS
+            || e <= self.start + self.stored + kicked + self.rapier + ENERGY_TOLERANCE
+    }
+}
+
 /// Steps over which a case's start is taken: its fingers' preload and any
 /// finger placed inside an object release their elastic energy then.
 pub(super) const START_STEPS: usize = 10;
@@ -467,6 +542,7 @@ impl Coverage {
         self.energy_grew += o.energy_grew;
         self.energy_ended_above += o.energy_ended_above;
         self.energy_kept_growing += o.energy_kept_growing;
+        self.energy_exceeded += o.energy_exceeded;
     }
 }
 
@@ -486,6 +562,7 @@ pub(super) fn run_case(case: &Case, steps: usize, budget: usize) -> Coverage {
     let (mut reference, mut kicked, mut grew, mut last) = (f64::MIN, 0.0f64, false, 0.0f64);
     // Largest energy of each half of the run, and the kicks of the second.
     let (mut early, mut late, mut kicked_late) = (f64::MIN, f64::MIN, 0.0f64);
+    let (mut bound, mut exceeded) = (EnergyBound::new(), false);
     for step in 0..steps {
         work += run.soft.substeps_for(case.dt);
         if work > budget * steps {
@@ -504,6 +581,7 @@ pub(super) fn run_case(case: &Case, steps: usize, budget: usize) -> Coverage {
                 }
             }
         }
+        let kicked_before = kicked;
         for k in case.kicks.iter().filter(|k| k.step % steps == step) {
             let before = energy(&run);
             let h = run.dynamic[k.body % run.dynamic.len()];
@@ -528,6 +606,7 @@ pub(super) fn run_case(case: &Case, steps: usize, budget: usize) -> Coverage {
             } else if e > reference + kicked + 1e-6 * (reference.abs() + kicked) {
                 grew = true;
             }
+            exceeded |= !bound.holds(&run, step, e, kicked - kicked_before, kicked);
             last = e;
             if 2 * step < steps {
                 early = early.max(e);
@@ -551,6 +630,7 @@ pub(super) fn run_case(case: &Case, steps: usize, budget: usize) -> Coverage {
     }
     seen.energy_cases += followed as usize;
     seen.energy_grew += grew as usize;
+    seen.energy_exceeded += exceeded as usize;
     let budget = reference + kicked;
     seen.energy_ended_above +=
         (followed && last > budget + 1e-6 * (budget.abs() + kicked)) as usize;
