@@ -350,16 +350,17 @@ fn random_worlds_stay_finite_and_account_for_every_contact() {
 /// start, the contacts' elastic energy at the start, the kicks and Rapier's
 /// own gains, by more than a tenth of a joule.
 ///
-/// In runs of 2000 cases (six seeds), before the stiff step held spins to Rapier's cap and its
-/// kinetic energy to the soft load's budget, 17 to 23 of about 1100 followed
-/// cases left that bound, by up to 60 kJ (a fingertip disc spun past the
-/// cap, contacts out of deep penetration or past their base), and 8 to 18
-/// kept growing into the second half of the run; now 0 to 2 leave it (a
-/// late contact's preset shear, a shear switched on as its contact leaves
-/// deep penetration) and 1 to 6 keep growing, by less. One in 100, and one
-/// for a short run, tells the two apart. The split step (the undamped law at
-/// dt/k) on the same worlds (three seeds): 58 to 63 of 1100 leave the bound,
-/// 27 to 38 keep growing, and up to 397 object-steps are outside.
+/// In runs of 2000 cases (six seeds, about 1100 followed each), 0 to 2
+/// followed cases leave that bound (a late contact's preset shear, a shear
+/// switched on as its contact leaves deep penetration) and 1 to 6 keep
+/// growing into the second half of the run, by less. A stiff step that does
+/// not hold spins to Rapier's cap and its kinetic energy to the soft load's
+/// budget lets 17 to 23 leave it, by up to 60 kJ (a fingertip disc spun
+/// past the cap, contacts out of deep penetration or past their base); one
+/// in 100, and one for a short run, tells the two apart. The split step (the
+/// undamped law at dt/k) on the same worlds (three seeds): 58 to 63 of 1100
+/// leave the bound, 27 to 38 keep growing, and up to 397 object-steps are
+/// outside.
 #[test]
 fn random_worlds_at_sixty_hertz_stay_finite_and_inside() {
     let cases = env_usize("SOFTFINGER_HOSTILE_CASES", 24);
