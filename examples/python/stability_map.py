@@ -57,7 +57,10 @@ for why in sorted(reasons):
     print(f"rejected: {why}")
 
 if len(sys.argv) > 1:
-    import matplotlib
+    try:
+        import matplotlib
+    except ImportError:
+        sys.exit(f"drawing {sys.argv[1]} needs matplotlib (pip install matplotlib); the map above is complete without it")
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
