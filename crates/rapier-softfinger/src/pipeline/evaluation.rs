@@ -148,7 +148,9 @@ impl EvalContext<'_> {
         loads: &mut Loads,
         emit: impl FnOnce(ContactReport, ContactDyn),
     ) -> Outcome {
-        let old = slot.as_ref().map(|(rep, st)| (rep.force, **st));
+        // The last state is read where it lies (a copy of it cost a few
+        // instructions a contact); the slot is written only at the end.
+        let old = slot.as_ref().map(|(rep, st)| (rep.force, &**st));
         let pair = Pair {
             finger: &self.fingers[fi as usize],
             object: &self.objects[oi as usize],
@@ -219,7 +221,13 @@ impl EvalContext<'_> {
     /// direction, φ rolled by the rolling law (a new contact starts at
     /// φ = ψ + δ_φ of its preset or its finger), δ_φ = φ − ψ wrapped.
     #[inline(always)]
-    fn roll(&self, pair: &Pair, g: &Geometry, continuing: Option<ContactDyn>, new: bool) -> Angles {
+    fn roll(
+        &self,
+        pair: &Pair,
+        g: &Geometry,
+        continuing: Option<&ContactDyn>,
+        new: bool,
+    ) -> Angles {
         let (r_a, u_F) = (g.touch.r_a, g.u_F);
         // r − δ_r at the step's middle, for the rolling step.
         let r_a_mid = match continuing {
@@ -431,7 +439,7 @@ impl EvalContext<'_> {
             u_W,
             u_F,
         };
-        let angles = self.roll(&pair, &g, Some(state), false);
+        let angles = self.roll(&pair, &g, Some(&state), false);
         let forces = self.forces(&pair, &g, angles);
         let f_P_W = (u_W * forces.f_r + u_W.perp() * forces.f_phi) * self.inv_meters_per_unit;
         (f_P_W, p_WP)

@@ -286,7 +286,10 @@ fn moving(b: &RigidBody) -> bool {
     }
 }
 
-/// A body's pose at the fraction `alpha` of a step of `dt` \[s\].
+/// A body's pose at the fraction `alpha` of a step of `dt` \[s\]. Inlined,
+/// as [`collider_pose`]: a call per moving collider cost more than the
+/// code.
+#[inline(always)]
 fn eval_body_pose(b: &RigidBody, dt: f64, alpha: f64) -> Pose {
     if alpha == 0.0 {
         return *b.position();
@@ -312,6 +315,7 @@ fn eval_body_pose(b: &RigidBody, dt: f64, alpha: f64) -> Pose {
 
 /// A collider's world pose at the fraction `alpha` of the step, and its
 /// body's pose.
+#[inline(always)]
 fn collider_pose(
     co: &Collider,
     body: Option<&RigidBody>,

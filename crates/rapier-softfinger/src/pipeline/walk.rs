@@ -117,6 +117,10 @@ impl SoftFingerPipeline {
     /// Evaluates every neighbour pair and every contact. With a valid list
     /// (`clock.lazy`) each frame is read when its first pair is evaluated;
     /// otherwise all were read before.
+    ///
+    /// Out of line: inlined into `begin_step` beside the rarer stages, its
+    /// loop kept more of its values on the stack.
+    #[inline(never)]
     pub(super) fn walk_pairs(
         &mut self,
         scratch: &mut Scratch,
