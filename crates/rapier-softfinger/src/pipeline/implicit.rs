@@ -257,8 +257,49 @@ fn read_bodies(loads: &Loads, bodies: &RigidBodySet, gravity: Vector, out: &mut 
     }
 }
 
-/// Solves every island's system and writes its loads.
+/// Solves every island's system and writes its loads: the islands in
+/// order, each assembled, solved and handed over on its own.
 fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepClock) {
+    order_islands(work, loads);
+    let n = loads.loads.len();
+    let (mut start, mut next_block) = (0, 0);
+    while start < n {
+        let island = work.order[start].0;
+        let end = start
+            + work.order[start..]
+                .iter()
+                .take_while(|o| o.0 == island)
+                .count();
+        let blocks_end = next_block
+            + work.block_order[next_block..]
+                .iter()
+                .take_while(|&&(key, _)| key == island)
+                .count();
+        let span = Span {
+            members: start..end,
+            blocks: next_block..blocks_end,
+        };
+        assemble_island(work, loads, clock, &span);
+        if solve_island(work, loads, clock, &span) {
+            hand_over(work, loads, &span);
+        }
+        start = end;
+        next_block = blocks_end;
+    }
+}
+
+/// One island's share of [`ImplicitScratch::order`] and of
+/// [`ImplicitScratch::block_order`].
+struct Span {
+    members: std::ops::Range<usize>,
+    blocks: std::ops::Range<usize>,
+}
+
+/// Sorts the loads by island (each named by its first body's arena index)
+/// and body, and the Jacobian's blocks by island and contact order, so that
+/// each island's are together and every matrix entry sums its blocks in
+/// the same order whatever order the loads were made in.
+fn order_islands(work: &mut ImplicitScratch, loads: &Loads) {
     let n = loads.loads.len();
     let ImplicitScratch {
         parent,
@@ -268,15 +309,7 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
         island_of,
         block_order,
         place,
-        a,
-        b,
-        explicit,
-        diagonal,
-        bodies,
-        stored,
-        spin_capped,
-        a0,
-        b0,
+        ..
     } = work;
     let body_index = |i: usize| loads.loads[i].body.0.into_raw_parts().0;
     first.clear();
@@ -293,106 +326,139 @@ fn solve_islands(work: &mut ImplicitScratch, loads: &mut Loads, clock: &StepCloc
         island_of.push(first[root]);
     }
     order.sort_unstable();
-    // Each island's blocks together, in islands' order, and in contact order
-    // within an island (so that an entry sums them in that order).
     block_order.clear();
     block_order
         .extend((0..blocks.len() as u32).map(|k| (island_of[blocks[k as usize].0 as usize], k)));
     block_order.sort_unstable();
-    let mut next_block = 0;
     place.clear();
     place.resize(n, 0);
+}
+
+/// The island's matrix 1 − dt² W J and right-hand side dt (W G + a_ext) +
+/// (1 − α) dt² W J v, the diagonal of its stiffness terms and the explicit
+/// velocity change, for the guard.
+fn assemble_island(work: &mut ImplicitScratch, loads: &Loads, clock: &StepClock, span: &Span) {
+    let ImplicitScratch {
+        blocks,
+        order,
+        block_order,
+        place,
+        a,
+        b,
+        explicit,
+        diagonal,
+        bodies,
+        ..
+    } = work;
+    let members = &order[span.members.clone()];
     let dt = clock.dt;
     let lag = 1.0 - clock.alpha;
-    let mut start = 0;
-    while start < n {
-        let island = order[start].0;
-        let end = start + order[start..].iter().take_while(|o| o.0 == island).count();
-        for (j, &(_, _, i)) in order[start..end].iter().enumerate() {
-            place[i as usize] = j as u32;
+    for (j, &(_, _, i)) in members.iter().enumerate() {
+        place[i as usize] = j as u32;
+    }
+    let m = DOF * members.len();
+    a.clear();
+    a.resize(m * m, 0.0);
+    b.clear();
+    b.resize(m, 0.0);
+    diagonal.clear();
+    diagonal.resize(m, (1.0, 0.0));
+    for (j, &(_, _, i)) in members.iter().enumerate() {
+        let [w, _, a_ext, _] = bodies[i as usize];
+        let l = &loads.loads[i as usize];
+        let g = [l.force.x, l.force.y, l.torque];
+        for k in 0..DOF {
+            a[(DOF * j + k) * m + DOF * j + k] = 1.0;
+            b[DOF * j + k] = dt * (w[k] * g[k] + a_ext[k]);
         }
-        let m = DOF * (end - start);
-        a.clear();
-        a.resize(m * m, 0.0);
-        b.clear();
-        b.resize(m, 0.0);
-        diagonal.clear();
-        diagonal.resize(m, (1.0, 0.0));
-        for (j, &(_, _, i)) in order[start..end].iter().enumerate() {
-            let [w, _, a_ext, _] = bodies[i as usize];
-            let l = &loads.loads[i as usize];
-            let g = [l.force.x, l.force.y, l.torque];
-            for k in 0..DOF {
-                a[(DOF * j + k) * m + DOF * j + k] = 1.0;
-                b[DOF * j + k] = dt * (w[k] * g[k] + a_ext[k]);
-            }
-        }
-        let island_blocks = block_order[next_block..]
-            .iter()
-            .take_while(|&&(key, _)| key == island)
-            .count();
-        for &(_, k) in &block_order[next_block..next_block + island_blocks] {
-            let (row, col, ref d) = blocks[k as usize];
-            let (jr, jc) = (place[row as usize] as usize, place[col as usize] as usize);
-            let w = bodies[row as usize][0];
-            let v = bodies[col as usize][1];
-            for k in 0..DOF {
-                for c in 0..DOF {
-                    let wj = w[k] * d[k * DOF + c];
-                    a[(DOF * jr + k) * m + DOF * jc + c] -= dt * dt * wj;
-                    b[DOF * jr + k] += lag * dt * dt * wj * v[c];
-                    if jr == jc && k == c {
-                        let e = &mut diagonal[DOF * jr + k];
-                        e.0 -= dt * dt * wj;
-                        e.1 += lag * dt * dt * wj * v[c];
-                    }
+    }
+    for &(_, k) in &block_order[span.blocks.clone()] {
+        let (row, col, ref d) = blocks[k as usize];
+        let (jr, jc) = (place[row as usize] as usize, place[col as usize] as usize);
+        let w = bodies[row as usize][0];
+        let v = bodies[col as usize][1];
+        for k in 0..DOF {
+            for c in 0..DOF {
+                let wj = w[k] * d[k * DOF + c];
+                a[(DOF * jr + k) * m + DOF * jc + c] -= dt * dt * wj;
+                b[DOF * jr + k] += lag * dt * dt * wj * v[c];
+                if jr == jc && k == c {
+                    let e = &mut diagonal[DOF * jr + k];
+                    e.0 -= dt * dt * wj;
+                    e.1 += lag * dt * dt * wj * v[c];
                 }
             }
         }
-        explicit.clear();
-        for &(_, _, i) in &order[start..end] {
-            let [w, _, a_ext, _] = bodies[i as usize];
-            let l = &loads.loads[i as usize];
-            let g = [l.force.x, l.force.y, l.torque];
-            explicit.extend((0..DOF).map(|k| dt * (w[k] * g[k] + a_ext[k])));
-        }
-        let members = &order[start..end];
-        let island_blocks = &block_order[next_block..next_block + island_blocks];
-        next_block += island_blocks.len();
-        a0.clear();
-        a0.extend_from_slice(a);
-        b0.clear();
-        b0.extend_from_slice(b);
-        let mut ok = solve(a, b, m) && guarded(b, explicit, diagonal, members, bodies);
-        if ok && hold_spins(b, a0, b0, members, bodies, spin_capped, dt) {
-            a.copy_from_slice(a0);
-            b.copy_from_slice(b0);
-            ok = solve(a, b, m) && guarded(b, explicit, diagonal, members, bodies);
-        }
-        if ok {
-            let stored: f64 = members.iter().map(|&(_, _, i)| stored[i as usize]).sum();
-            let step = Island {
-                members,
-                bodies,
-                place,
-                loads,
-                dt,
-                lag,
-            };
-            let work = step.linear_work(b, island_blocks, blocks);
-            ok = within_budget(b, &step, stored.min(work.max(0.0)));
-        }
-        if ok {
-            for (j, &(_, _, i)) in order[start..end].iter().enumerate() {
-                let cancel = bodies[i as usize][3];
-                let l = &mut loads.loads[i as usize];
-                l.force = Vec2::new(cancel[0], cancel[1]);
-                l.torque = cancel[2];
-                let dv = &b[DOF * j..DOF * j + DOF];
-                loads.kicks.push((l.body, Vec2::new(dv[0], dv[1]), dv[2]));
-            }
-        }
-        start = end;
+    }
+    explicit.clear();
+    for &(_, _, i) in members {
+        let [w, _, a_ext, _] = bodies[i as usize];
+        let l = &loads.loads[i as usize];
+        let g = [l.force.x, l.force.y, l.torque];
+        explicit.extend((0..DOF).map(|k| dt * (w[k] * g[k] + a_ext[k])));
+    }
+}
+
+/// Solves the assembled island for Δv (left in `work.b`), under the guard,
+/// with spins held at Rapier's cap and the kinetic energy within the soft
+/// load's budget; whether a Δv was found.
+fn solve_island(work: &mut ImplicitScratch, loads: &Loads, clock: &StepClock, span: &Span) -> bool {
+    let ImplicitScratch {
+        blocks,
+        order,
+        block_order,
+        place,
+        a,
+        b,
+        explicit,
+        diagonal,
+        bodies,
+        stored,
+        spin_capped,
+        a0,
+        b0,
+        ..
+    } = work;
+    let members = &order[span.members.clone()];
+    let island_blocks = &block_order[span.blocks.clone()];
+    let m = b.len();
+    let dt = clock.dt;
+    a0.clear();
+    a0.extend_from_slice(a);
+    b0.clear();
+    b0.extend_from_slice(b);
+    let mut ok = solve(a, b, m) && guarded(b, explicit, diagonal, members, bodies);
+    if ok && hold_spins(b, a0, b0, members, bodies, spin_capped, dt) {
+        a.copy_from_slice(a0);
+        b.copy_from_slice(b0);
+        ok = solve(a, b, m) && guarded(b, explicit, diagonal, members, bodies);
+    }
+    if !ok {
+        return false;
+    }
+    let stored: f64 = members.iter().map(|&(_, _, i)| stored[i as usize]).sum();
+    let step = Island {
+        members,
+        bodies,
+        place,
+        loads,
+        dt,
+        lag: 1.0 - clock.alpha,
+    };
+    let work = step.linear_work(b, island_blocks, blocks);
+    within_budget(b, &step, stored.min(work.max(0.0)))
+}
+
+/// Hands the island's Δv to Rapier as velocity changes, with the force that
+/// cancels gravity and the user's force over the step.
+fn hand_over(work: &ImplicitScratch, loads: &mut Loads, span: &Span) {
+    for (j, &(_, _, i)) in work.order[span.members.clone()].iter().enumerate() {
+        let cancel = work.bodies[i as usize][3];
+        let l = &mut loads.loads[i as usize];
+        l.force = Vec2::new(cancel[0], cancel[1]);
+        l.torque = cancel[2];
+        let dv = &work.b[DOF * j..DOF * j + DOF];
+        loads.kicks.push((l.body, Vec2::new(dv[0], dv[1]), dv[2]));
     }
 }
 
