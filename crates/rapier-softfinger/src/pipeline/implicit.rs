@@ -356,22 +356,25 @@ fn assemble_island(work: &mut ImplicitScratch, loads: &Loads, clock: &StepClock,
     for (j, &(_, _, i)) in members.iter().enumerate() {
         place[i as usize] = j as u32;
     }
-    let m = DOF * members.len();
-    a.clear();
-    a.resize(m * m, 0.0);
-    b.clear();
-    b.resize(m, 0.0);
-    diagonal.clear();
-    diagonal.resize(m, (1.0, 0.0));
-    for (j, &(_, _, i)) in members.iter().enumerate() {
+    // The explicit step's velocity change dt (W G + a_ext) is where the
+    // right-hand side starts.
+    explicit.clear();
+    for &(_, _, i) in members {
         let [w, _, a_ext, _] = bodies[i as usize];
         let l = &loads.loads[i as usize];
         let g = [l.force.x, l.force.y, l.torque];
-        for k in 0..DOF {
-            a[(DOF * j + k) * m + DOF * j + k] = 1.0;
-            b[DOF * j + k] = dt * (w[k] * g[k] + a_ext[k]);
-        }
+        explicit.extend((0..DOF).map(|k| dt * (w[k] * g[k] + a_ext[k])));
     }
+    let m = DOF * members.len();
+    a.clear();
+    a.resize(m * m, 0.0);
+    for j in 0..m {
+        a[j * m + j] = 1.0;
+    }
+    b.clear();
+    b.extend_from_slice(explicit);
+    diagonal.clear();
+    diagonal.resize(m, (1.0, 0.0));
     for &(_, k) in &block_order[span.blocks.clone()] {
         let (row, col, ref d) = blocks[k as usize];
         let (jr, jc) = (place[row as usize] as usize, place[col as usize] as usize);
@@ -389,13 +392,6 @@ fn assemble_island(work: &mut ImplicitScratch, loads: &Loads, clock: &StepClock,
                 }
             }
         }
-    }
-    explicit.clear();
-    for &(_, _, i) in members {
-        let [w, _, a_ext, _] = bodies[i as usize];
-        let l = &loads.loads[i as usize];
-        let g = [l.force.x, l.force.y, l.torque];
-        explicit.extend((0..DOF).map(|k| dt * (w[k] * g[k] + a_ext[k])));
     }
 }
 
