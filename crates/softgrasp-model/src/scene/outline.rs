@@ -52,7 +52,6 @@ pub(super) fn rectangle(
     typed: &Typed,
     setups: &mut [ContactSetup],
 ) -> Result<(Vec<Vec2>, Vec<usize>), InputError> {
-    let typed_deg = &typed.deg;
     let height = match obj.height {
         Some(h) => positive_at_most("object.height", h, 2.0 * MAX_LENGTH, "mm")?,
         None => {
@@ -66,6 +65,24 @@ pub(super) fn rectangle(
     if let Some(w) = obj.width {
         positive_at_most("object.width", w, 2.0 * MAX_LENGTH, "mm")?;
     }
+    let faces = rectangle_faces(typed, setups)?;
+    let (h_right, h_left) = rectangle_sides(obj, typed, setups, &faces)?;
+    let (x0, x1, y) = (-h_left, h_right, height / 2.0);
+    let polygon = vec![
+        Vec2::new(x1, -y),
+        Vec2::new(x1, y),
+        Vec2::new(x0, y),
+        Vec2::new(x0, -y),
+    ];
+    finish_contacts(&polygon, &faces, &typed.h, setups)?;
+    Ok((polygon, faces))
+}
+
+/// Each contact's face of a rectangle (0 right, 1 top, 2 left, 3 bottom),
+/// by `face`, by `face_deg` (a multiple of 90 deg, within the tolerance a
+/// printed angle passes), or both when they agree.
+fn rectangle_faces(typed: &Typed, setups: &mut [ContactSetup]) -> Result<Vec<usize>, InputError> {
+    let typed_deg = &typed.deg;
     // Face index k: outward normal at 90k degrees; 0 right, 1 top, 2 left, 3 bottom.
     let mut faces = Vec::with_capacity(setups.len());
     for (i, s) in setups.iter_mut().enumerate() {
@@ -119,6 +136,18 @@ pub(super) fn rectangle(
         };
         faces.push(face);
     }
+    Ok(faces)
+}
+
+/// The distances \[mm\] of a rectangle's right and left faces from the COM:
+/// the h of the contacts on them (one h a face), or what `object.width`
+/// leaves.
+fn rectangle_sides(
+    obj: &ObjectSpec,
+    typed: &Typed,
+    setups: &[ContactSetup],
+    faces: &[usize],
+) -> Result<(f64, f64), InputError> {
     // A rectangle's faces come from the contacts' h; only a polygon fixes
     // them all by itself.
     if let Some(i) = typed.h.iter().position(Option::is_none) {
@@ -130,7 +159,7 @@ pub(super) fn rectangle(
     }
     let side_h = |face: usize| -> Result<Option<f64>, InputError> {
         let mut found: Option<(usize, f64)> = None;
-        for (i, (s, &f)) in setups.iter().zip(&faces).enumerate() {
+        for (i, (s, &f)) in setups.iter().zip(faces).enumerate() {
             if f != face {
                 continue;
             }
@@ -189,15 +218,7 @@ pub(super) fn rectangle(
             ));
         }
     };
-    let (x0, x1, y) = (-h_left, h_right, height / 2.0);
-    let polygon = vec![
-        Vec2::new(x1, -y),
-        Vec2::new(x1, y),
-        Vec2::new(x0, y),
-        Vec2::new(x0, -y),
-    ];
-    finish_contacts(&polygon, &faces, &typed.h, setups)?;
-    Ok((polygon, faces))
+    Ok((h_right, h_left))
 }
 
 /// Checks that each contact's h is its edge's distance and `l` lies on the
@@ -247,13 +268,15 @@ fn finish_contacts(
     Ok(())
 }
 
+/// The outline of a scene with a polygon: checks it (at least three
+/// vertices, finite, convex and counter-clockwise around the COM, matching
+/// any width and height given) and finds each contact's edge.
 pub(super) fn polygon(
     obj: &ObjectSpec,
     raw: &[[f64; 2]],
     typed: &Typed,
     setups: &mut [ContactSetup],
 ) -> Result<(Vec<Vec2>, Vec<usize>), InputError> {
-    let typed_deg = &typed.deg;
     let n = raw.len();
     if n < 3 {
         return Err(InputError::new(
@@ -268,6 +291,17 @@ pub(super) fn polygon(
         finite_at_most(&format!("object.polygon[{i}][1]"), p[1], MAX_LENGTH, "mm")?;
         v.push(Vec2::new(p[0], p[1]));
     }
+    check_convex(&v)?;
+    check_extent(obj, &v)?;
+    let edges = polygon_edges(&v, typed, setups)?;
+    finish_contacts(&v, &edges, &typed.h, setups)?;
+    Ok((v, edges))
+}
+
+/// A polygon's vertices are distinct, turn left at every vertex, wind
+/// once, and hold the COM (the origin) strictly inside.
+fn check_convex(v: &[Vec2]) -> Result<(), InputError> {
+    let n = v.len();
     let scale = v.iter().map(|p| p.norm()).fold(0.0, f64::max).max(1e-300);
     // Repeated vertices first: they would otherwise show as a straight turn.
     for i in 0..n {
@@ -318,6 +352,11 @@ pub(super) fn polygon(
             ));
         }
     }
+    Ok(())
+}
+
+/// A width or height given beside a polygon must be the polygon's.
+fn check_extent(obj: &ObjectSpec, v: &[Vec2]) -> Result<(), InputError> {
     let (xmin, xmax) = v.iter().fold((f64::MAX, f64::MIN), |(lo, hi), p| {
         (lo.min(p.x), hi.max(p.x))
     });
@@ -350,6 +389,19 @@ pub(super) fn polygon(
             ));
         }
     }
+    Ok(())
+}
+
+/// Each contact's edge of the polygon: by `face`, by the normal nearest to
+/// `face_deg` within the tolerance a printed angle passes, or both when they
+/// agree; `face_deg` is set to the edge's normal.
+fn polygon_edges(
+    v: &[Vec2],
+    typed: &Typed,
+    setups: &mut [ContactSetup],
+) -> Result<Vec<usize>, InputError> {
+    let typed_deg = &typed.deg;
+    let n = v.len();
     let normals: Vec<f64> = (0..n)
         .map(|i| {
             let d = v[(i + 1) % n] - v[i];
@@ -404,8 +456,7 @@ pub(super) fn polygon(
         };
         edges.push(edge);
     }
-    finish_contacts(&v, &edges, &typed.h, setups)?;
-    Ok((v, edges))
+    Ok(edges)
 }
 
 /// Moment of inertia about the origin \[kg·mm²\] of a polygon of uniform
