@@ -7,7 +7,7 @@
 //! [`rapier_softfinger`].
 //!
 //! The modules in layers, from the bottom: `error`, `output`, `number`,
-//! `units`, `warnings` and [`theta`], which import nothing of the command; `chart`, the
+//! `units`, [`warnings`] and [`theta`], which import nothing of the command; `chart`, the
 //! drawing primitives; what the command computes and draws (`sweep`,
 //! [`simulate`], [`describe`], `paper_report`, `figures`, `atlas`, `gripper`,
 //! [`bench`](mod@bench), [`fit_data`], [`example_tables`]); `cmd`, one
@@ -35,6 +35,6 @@ pub mod simulate;
 mod sweep;
 pub mod theta;
 mod units;
-mod warnings;
+pub mod warnings;
 
 pub use softgrasp_model as model;

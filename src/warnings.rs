@@ -3,6 +3,7 @@
 //! each is one line starting with `warning:`.
 
 use crate::number::sig;
+use softgrasp_model::fit::StiffnessFit;
 use softgrasp_model::plausibility::scene_warnings;
 use softgrasp_model::{Grasp, Scene};
 
@@ -21,6 +22,15 @@ pub fn emit(lines: &[String]) {
     for l in lines {
         eprintln!("{l}");
     }
+}
+
+/// The model's warnings for a fit whose stiffness looks implausible.
+#[must_use]
+pub fn fit(fit: &StiffnessFit) -> Vec<String> {
+    fit.warnings()
+        .iter()
+        .map(|w| format!("warning: {}", w.line()))
+        .collect()
 }
 
 /// The model's plausibility warnings for a scene.

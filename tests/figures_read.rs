@@ -520,3 +520,24 @@ fn atlas_png_and_a_progress_line_for_a_long_grid() {
     let img = resvg::tiny_skia::Pixmap::decode_png(&std::fs::read(&p).unwrap()).unwrap();
     assert_eq!((img.width(), img.height()), (1600, 1800));
 }
+
+#[test]
+fn atlas_reads_a_scene_file_with_comments_as_every_command_does() {
+    // The scene `template` prints, with its `//` comments: a rectangle held
+    // symmetrically, which the atlas maps.
+    let text = ok(&softgrasp(&["template"]));
+    assert!(text.contains("//"), "the template carries comments");
+    let scene = support::scratch_file("figures_read", "template.json", text.as_bytes());
+    let p = tmp("atlas_template.svg");
+    let _ = std::fs::remove_file(&p);
+    let out = softgrasp(&[
+        "atlas",
+        "--scene",
+        scene.to_str().unwrap(),
+        "--no-sim",
+        "--out",
+        p.to_str().unwrap(),
+    ]);
+    ok(&out);
+    assert!(p.exists());
+}

@@ -127,7 +127,11 @@ pub(crate) fn run(a: &AtlasArgs) -> Result<String, CliError> {
 /// The scene that gives the object and fingertip (example 1 by default).
 fn base_scene(a: &AtlasArgs) -> Result<Scene, InputError> {
     match (&a.scene, &a.preset) {
-        (Some(p), _) => Scene::load(p),
+        (Some(p), _) => {
+            let scene = crate::scene_file::load_scene_file(p)?;
+            crate::warnings::emit(&crate::warnings::scene(&scene));
+            Ok(scene)
+        }
         (None, Some(n)) => Scene::preset(n),
         (None, None) => Scene::preset("ex1"),
     }

@@ -33,12 +33,7 @@ pub(crate) fn run(a: &FitArgs) -> Result<String, CliError> {
     let radius = radius(a)?;
     let (samples, lines) = read_samples_with_lines(&a.data)?;
     let fit = fit_stiffness(&samples, radius).map_err(|e| in_command_terms(e, &lines))?;
-    crate::warnings::emit(
-        &fit.warnings()
-            .iter()
-            .map(|w| format!("warning: {}", w.line()))
-            .collect::<Vec<_>>(),
-    );
+    crate::warnings::emit(&crate::warnings::fit(&fit));
     Ok(match a.format {
         ReportFormat::Json => format!(
             "{}\n",

@@ -109,7 +109,8 @@ pub fn scene_warnings(scene: &Scene) -> Vec<Warning> {
         .polygon
         .iter()
         .fold(0.0f64, |a, p| a.max(p.x.abs()).max(p.y.abs()));
-    length("object".to_string(), 2.0 * extent);
+    // The outline's size about the COM: twice its farthest coordinate.
+    length("object size".to_string(), 2.0 * extent);
     for (i, c) in scene.contacts.iter().enumerate() {
         let at = |f: &str| format!("contacts[{i}].{f}");
         length(at("finger.radius"), c.fingertip.radius);

@@ -38,7 +38,7 @@ fn a_scene_in_metres_is_flagged_in_its_lengths() {
     let w = scene_warnings(&s);
     let f = fields(&w);
     for want in [
-        "object",
+        "object size",
         "contacts[0].finger.radius",
         "contacts[0].h",
         "contacts[1].l",

@@ -1,6 +1,7 @@
 //! The one place this crate reaches into the root `softgrasp` crate (the
-//! command's library): the stability report of `check`, and the simulated
-//! sweep and release. Everything else comes from `softgrasp_model`.
+//! command's library): the stability report of `check`, the simulated
+//! sweep and release, and the command's warnings. Everything else comes
+//! from `softgrasp_model`.
 
 use softgrasp_model::{InputError, Scene};
 
@@ -32,6 +33,45 @@ pub fn simulated_release(
     dt: f64,
 ) -> Result<ReleaseRun, InputError> {
     softgrasp::simulate::release(scene, omega0, duration, dt)
+}
+
+/// The warnings `softgrasp` prints for reading `scene` (a scene that looks
+/// like a mistake), one line each, starting `warning: `.
+#[must_use]
+pub fn scene_warnings(scene: &Scene) -> Vec<String> {
+    softgrasp::warnings::scene(scene)
+}
+
+/// The warnings of `softgrasp simulate --mode sweep` at `thetas_deg` \[deg\]
+/// with time step `dt` \[s\]: angles past the valid range, a friction cone
+/// violated, a step too coarse for the stiffness.
+#[must_use]
+pub fn sweep_warnings(scene: &Scene, thetas_deg: &[f64], dt: f64) -> Vec<String> {
+    let mut out = softgrasp::warnings::sweep(scene.grasp(), thetas_deg);
+    out.extend(softgrasp::warnings::time_step(scene, dt));
+    out
+}
+
+/// The warnings of `softgrasp simulate --mode release` for `run` with time
+/// step `dt` \[s\]: a step too coarse, a swing past the valid range, an
+/// energy drift above 1 %.
+#[must_use]
+pub fn release_warnings(scene: &Scene, run: &ReleaseRun, dt: f64) -> Vec<String> {
+    let mut out = softgrasp::warnings::time_step(scene, dt);
+    out.extend(softgrasp::warnings::release(
+        scene.grasp(),
+        run.theta_min_deg,
+        run.theta_max_deg,
+        run.energy_drift_rel,
+    ));
+    out
+}
+
+/// The warnings `softgrasp fit` prints for `fit`: a stiffness that looks
+/// like data in other units.
+#[must_use]
+pub fn fit_warnings(fit: &softgrasp_model::fit::StiffnessFit) -> Vec<String> {
+    softgrasp::warnings::fit(fit)
 }
 
 /// The summary `softgrasp simulate --mode release` prints as JSON.

@@ -1,10 +1,10 @@
-//! Conversions at the boundary: model errors to `ValueError`, JSON values to
-//! and from Python objects, and array-like arguments to `f64` slices with
-//! their shape.
+//! Conversions at the boundary: model errors to `ValueError`, the command's
+//! warnings to `UserWarning`, JSON values to and from Python objects, and
+//! array-like arguments to `f64` slices with their shape.
 
 use numpy::ndarray::IxDyn;
 use numpy::{AllowTypeChange, PyArrayLike, PyUntypedArrayMethods};
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use softgrasp_model::InputError;
@@ -138,6 +138,19 @@ pub struct Values<'a> {
     pub values: Cow<'a, [f64]>,
     /// The argument's shape (empty for a scalar).
     pub shape: Vec<usize>,
+}
+
+/// Issues each of the command's warning lines (`warning: …`) as a Python
+/// `UserWarning` with the text after `warning: `, where the command prints
+/// them on standard error. A filter that turns warnings into errors raises.
+pub fn warn_lines(py: Python<'_>, lines: &[String]) -> PyResult<()> {
+    for line in lines {
+        let text = line.strip_prefix("warning: ").unwrap_or(line);
+        // The lines are the command's own text, which holds no NUL.
+        let message = std::ffi::CString::new(text.replace('\0', " ")).unwrap_or_default();
+        PyErr::warn(py, &py.get_type::<PyUserWarning>(), &message, 1)?;
+    }
+    Ok(())
 }
 
 /// Reads an array-like argument named `name` whose values are in `unit`.

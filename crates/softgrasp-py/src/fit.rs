@@ -1,6 +1,6 @@
 //! `fit`: the Appendix B least-squares fit of k_r and k_φ on arrays.
 
-use crate::convert::{array_like, finite_values, json_to_py, value_error};
+use crate::convert::{array_like, finite_values, json_to_py, value_error, warn_lines};
 use pyo3::prelude::*;
 use softgrasp_model::InputError;
 use softgrasp_model::fit::{Sample, fit_stiffness};
@@ -56,6 +56,7 @@ pub fn fit<'py>(
         })
         .collect();
     let result = fit_stiffness(&samples, radius).map_err(value_error)?;
+    warn_lines(py, &crate::backend::fit_warnings(&result))?;
     let v = serde_json::to_value(result)
         .map_err(|e| value_error(InputError::new("fit", "", e.to_string())))?;
     json_to_py(py, &v)

@@ -2,7 +2,7 @@
 //! valid range, stiffness and verdicts.
 
 use crate::backend;
-use crate::convert::{array_like, finite_values, json_to_py, py_to_json, value_error};
+use crate::convert::{array_like, finite_values, json_to_py, py_to_json, value_error, warn_lines};
 use crate::moments::{self, CONTACT_KEYS, GRASP_KEYS};
 use numpy::{Element, IxDyn, PyArray, PyArray1, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
@@ -23,10 +23,15 @@ pub struct PyScene {
 }
 
 impl PyScene {
-    fn wrap(scene: Result<Scene, InputError>) -> PyResult<Self> {
-        scene
-            .map(|s| Self { scene: Arc::new(s) })
-            .map_err(value_error)
+    /// The validated scene, or the `ValueError`; a scene that looks like a
+    /// mistake (sizes in metres, an angle in radians, …) gives the
+    /// `UserWarning`s the command prints for it.
+    fn wrap(py: Python<'_>, scene: Result<Scene, InputError>) -> PyResult<Self> {
+        let scene = scene.map_err(value_error)?;
+        warn_lines(py, &backend::scene_warnings(&scene))?;
+        Ok(Self {
+            scene: Arc::new(scene),
+        })
     }
 }
 
@@ -47,6 +52,7 @@ impl PyScene {
     #[new]
     #[pyo3(signature = (object, contacts, finger = None, name = None))]
     fn new(
+        py: Python<'_>,
         object: &Bound<'_, PyAny>,
         contacts: &Bound<'_, PyAny>,
         finger: Option<&Bound<'_, PyAny>>,
@@ -64,15 +70,15 @@ impl PyScene {
         put("object", Some(object))?;
         put("contacts", Some(contacts))?;
         let text = serde_json::Value::Object(doc).to_string();
-        Self::wrap(Scene::from_json(&text).map_err(without_position))
+        Self::wrap(py, Scene::from_json(&text).map_err(without_position))
     }
 
     /// A scene from JSON text, or from the path of a scene file.
     #[staticmethod]
-    fn from_json(path_or_text: &Bound<'_, PyAny>) -> PyResult<Self> {
+    fn from_json(py: Python<'_>, path_or_text: &Bound<'_, PyAny>) -> PyResult<Self> {
         if let Ok(text) = path_or_text.extract::<String>() {
             if text.trim_start().starts_with('{') {
-                return Self::wrap(Scene::from_json(&text));
+                return Self::wrap(py, Scene::from_json(&text));
             }
         }
         let path: PathBuf = path_or_text.extract().map_err(|_| {
@@ -86,13 +92,13 @@ impl PyScene {
                 "must be JSON text or the path of a scene file",
             ))
         })?;
-        Self::wrap(softgrasp::scene_file::load_scene_file(&path))
+        Self::wrap(py, softgrasp::scene_file::load_scene_file(&path))
     }
 
     /// One of the paper's examples: "ex1", "ex2" or "ex3".
     #[staticmethod]
-    fn preset(name: &str) -> PyResult<Self> {
-        Self::wrap(Scene::preset(name))
+    fn preset(py: Python<'_>, name: &str) -> PyResult<Self> {
+        Self::wrap(py, Scene::preset(name))
     }
 
     /// The scene as a scene file (JSON text), as it was given.
@@ -134,7 +140,16 @@ impl PyScene {
         Ok(PyArray1::from_vec(py, flat).reshape([n, 2])?.into_any())
     }
 
-    /// Moments and contact states at each θ [rad] of `theta_rad`.
+    /// Moments and contact states at each object rotation θ [rad]
+    /// (counter-clockwise > 0) of `theta_rad`, an array of any shape S.
+    ///
+    /// Keys of shape S: `M` = M_r + M_φ [N·mm] (25), `M_r` [N·mm] (26),
+    /// `M_phi` [N·mm] (27), `M_h` [N·mm] (6, the hard finger with the θ = 0
+    /// forces held), `valid` (bool: θ inside the valid range). Keys of
+    /// shape (k, *S), contact i at index i: `delta_r` [mm] (negative is a
+    /// gap), `delta_phi` [rad], `phi` [rad], `F_r` [N] (13), `F_phi` [N]
+    /// (14). NaN where a quantity is undefined; a non-finite θ raises
+    /// `ValueError`.
     fn moments<'py>(
         &self,
         py: Python<'py>,
@@ -188,7 +203,9 @@ impl PyScene {
         json_to_py(py, &v)
     }
 
-    /// K = −dM/dθ at θ = 0 [N·mm/rad], or None where undefined.
+    /// K = −dM/dθ at θ = 0 [N·mm/rad], or None where undefined. For a grasp
+    /// out of equilibrium at θ = 0, `check()["report"]["moment_equilibrium"]`
+    /// gives θ* and K about it.
     fn stiffness(&self) -> Option<f64> {
         self.scene.grasp().stiffness()
     }

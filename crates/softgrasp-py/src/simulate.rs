@@ -2,7 +2,7 @@
 //! experiments in Rapier with the soft-finger plugin, as numpy series.
 
 use crate::backend;
-use crate::convert::{array_like, finite_values, json_to_py, value_error};
+use crate::convert::{array_like, finite_values, json_to_py, value_error, warn_lines};
 use crate::scene::PyScene;
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
@@ -30,6 +30,7 @@ pub fn simulate_sweep<'py>(
     let points = py
         .detach(|| backend::simulated_sweep(&s, values, dt))
         .map_err(value_error)?;
+    warn_lines(py, &backend::sweep_warnings(&s, values, dt))?;
     let out = PyDict::new(py);
     let shape = theta.shape.as_slice();
     let column =
@@ -67,6 +68,7 @@ pub fn simulate_release<'py>(
     let run = py
         .detach(|| backend::simulated_release(&s, omega0, duration, dt))
         .map_err(value_error)?;
+    warn_lines(py, &backend::release_warnings(&s, &run, dt))?;
     let out = PyDict::new(py);
     let series = &run.series;
     let cols: [(&str, Vec<f64>); 5] = [

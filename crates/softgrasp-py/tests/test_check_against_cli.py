@@ -13,6 +13,11 @@ from conftest import CORPUS
 
 CORPUS_FILES = sorted(CORPUS.glob("*.json"))
 
+# Many corpus scenes look like mistakes on purpose (lengths in metres,
+# patches over a vertex); their warnings are the subject of
+# test_warnings_as_the_cli.py, not of this comparison.
+pytestmark = pytest.mark.filterwarnings("ignore::UserWarning")
+
 
 def test_the_corpus_holds_accepted_and_rejected_scenes():
     names = [p.name for p in CORPUS_FILES]

@@ -4,7 +4,9 @@ Units: lengths in mm, forces in N, moments in N*mm, mass in kg, inertia in
 kg*mm^2, stiffness coefficients in N/mm^2. Angles are in radians unless the
 name ends in ``_deg`` (scene files use degrees, as the command does).
 Every function raises ``ValueError`` on bad input, with one line naming the
-field, the value and what is allowed.
+field, the value and what is allowed. Scenes that look like a mistake,
+simulations that leave the model's validity and fits in other units give
+the ``softgrasp`` command's warnings as ``UserWarning``.
 """
 
 import os
