@@ -198,6 +198,16 @@ fn release_steps(omega0: f64, duration: f64, dt: f64) -> Result<usize, InputErro
         ));
     }
     let steps = (duration / dt).round() as usize;
+    if steps == 0 {
+        return Err(InputError::new(
+            "--duration",
+            softgrasp_model::error::show(duration),
+            format!(
+                "is under half a step of --dt = {} s, so no step would run",
+                softgrasp_model::error::show(dt)
+            ),
+        ));
+    }
     if steps > 10_000_000 {
         return Err(InputError::new(
             "--duration",

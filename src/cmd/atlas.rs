@@ -83,6 +83,8 @@ pub(crate) fn run(a: &AtlasArgs) -> Result<String, CliError> {
         )
         .into());
     }
+    // Once every argument is accepted: a refusal stays one line.
+    crate::warnings::emit(&crate::warnings::scene(&scene));
     let dynamic = DynamicOptions {
         omega0: a.run.omega0,
         duration: a.run.duration,
@@ -127,11 +129,7 @@ pub(crate) fn run(a: &AtlasArgs) -> Result<String, CliError> {
 /// The scene that gives the object and fingertip (example 1 by default).
 fn base_scene(a: &AtlasArgs) -> Result<Scene, InputError> {
     match (&a.scene, &a.preset) {
-        (Some(p), _) => {
-            let scene = crate::scene_file::load_scene_file(p)?;
-            crate::warnings::emit(&crate::warnings::scene(&scene));
-            Ok(scene)
-        }
+        (Some(p), _) => crate::scene_file::load_scene_file(p),
         (None, Some(n)) => Scene::preset(n),
         (None, None) => Scene::preset("ex1"),
     }

@@ -250,5 +250,24 @@ pub(super) fn rows() -> Vec<Row> {
             "--game-dt",
             "error: --game-dt = 0: must be in (0, 0.0166667] s (at most 1/60 s, 60 Hz)",
         ),
+        // --- simulate: a release too short for one step.
+        cli(
+            "simulate --duration under half a step",
+            &[
+                "simulate",
+                "--preset",
+                "ex1",
+                "--mode",
+                "release",
+                "--omega0",
+                "2",
+                "--duration",
+                "0.0001",
+                "--dt",
+                "0.001",
+            ],
+            "--duration",
+            "error: --duration = 0.0001: is under half a step of --dt = 0.001 s, so no step would run",
+        ),
     ]
 }
