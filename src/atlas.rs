@@ -27,7 +27,7 @@
 //!
 //! The grid runs on all cores (rayon).
 
-use crate::chart::{PlotError, WIDTH, draw_err};
+use crate::chart::{PlotError, WIDTH, draw_err, tick_formatter};
 use crate::scene_world::{SceneOptions, build_world};
 use crate::units::{f, real};
 use plotters::coord::Shift;
@@ -535,7 +535,11 @@ pub fn to_svg(
                     format!("{a}/{b}")
                 }
             };
-            let caption = format!("{name}: above {}, below {}", share(t[1]), share(t[0]));
+            let caption = if t[0].1 + t[1].1 == 0 {
+                format!("{name}: not run")
+            } else {
+                format!("{name}: above {}, below {}", share(t[1]), share(t[0]))
+            };
             let mut c = ChartBuilder::on(area)
                 .caption(caption, ("sans-serif", 15))
                 .margin(8)
@@ -543,8 +547,11 @@ pub fn to_svg(
                 .y_label_area_size(50)
                 .build_cartesian_2d(h0..h1, l0..l1)
                 .map_err(draw_err)?;
+            let (fx, fy) = (tick_formatter(h0, h1), tick_formatter(l0, l1));
             c.configure_mesh()
                 .disable_mesh()
+                .x_label_formatter(&fx)
+                .y_label_formatter(&fy)
                 .x_desc("half width h [mm]")
                 .y_desc("contact height l [mm]")
                 .label_style(("sans-serif", 11))

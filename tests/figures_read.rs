@@ -541,3 +541,37 @@ fn atlas_reads_a_scene_file_with_comments_as_every_command_does() {
     ok(&out);
     assert!(p.exists());
 }
+
+#[test]
+fn an_atlas_without_its_dynamic_check_says_it_was_not_run() {
+    let p = tmp("atlas_no_sim.svg");
+    let text = ok(&softgrasp(&[
+        "atlas",
+        "--preset",
+        "ex1",
+        "--no-sim",
+        "--out",
+        p.to_str().unwrap(),
+    ]));
+    assert!(
+        text.contains("soft, Rapier plugin, kicked: not run (--no-sim)"),
+        "{text}"
+    );
+    let svg = std::fs::read_to_string(&p).unwrap();
+    let t: Vec<String> = texts(&svg).into_iter().map(|t| t.2).collect();
+    assert!(
+        t.iter().any(|s| s == "dynamic check: not run (--no-sim)"),
+        "{t:?}"
+    );
+    assert!(
+        t.iter()
+            .any(|s| s == "soft, Rapier plugin, kicked: not run"),
+        "{t:?}"
+    );
+    assert!(!t.iter().any(|s| s.contains("kick ω₀")), "{t:?}");
+    // Its axes, as every figure's, carry no needless decimals.
+    assert!(
+        t.iter().any(|s| s == "50") && !t.iter().any(|s| s == "50.0"),
+        "{t:?}"
+    );
+}

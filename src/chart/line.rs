@@ -134,7 +134,7 @@ fn text_width(text: &str, size: f64) -> f64 {
 /// Tick labels with the decimals their value needs and no more (2, 2.5,
 /// 1500), down to a hundredth of the span; spans beyond 1e6 in
 /// exponent form (4e8).
-pub(super) fn tick_formatter(lo: f64, hi: f64) -> impl Fn(&f64) -> String {
+pub fn tick_formatter(lo: f64, hi: f64) -> impl Fn(&f64) -> String {
     let span = (hi - lo).abs();
     let most = if span > 0.0 && span.is_finite() {
         (2.0 - span.log10().floor()).clamp(0.0, 12.0) as usize

@@ -15,5 +15,7 @@ mod png;
 pub use canvas::{HEIGHT, PlotError, WIDTH, draw_err};
 pub use drawing::{Drawing, Shape, drawing_svg};
 pub use fingertip::{RADIAL, SHEAR, WEIGHT, fingertip_shapes, nice_scale, pt};
-pub use line::{Curve, LineChart, Markers, PALETTE, line_chart_svg, padded, stacked_charts_svg};
+pub use line::{
+    Curve, LineChart, Markers, PALETTE, line_chart_svg, padded, stacked_charts_svg, tick_formatter,
+};
 pub use png::svg_to_png;

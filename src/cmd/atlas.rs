@@ -113,6 +113,10 @@ pub(crate) fn run(a: &AtlasArgs) -> Result<String, CliError> {
         sig(base.mass * STANDARD_GRAVITY, 4)
     );
     for (name, t) in criterion_tallies(&cells, base.mu) {
+        if t[0].1 + t[1].1 == 0 {
+            let _ = writeln!(text, "{name}: not run (--no-sim)");
+            continue;
+        }
         let _ = writeln!(
             text,
             "{name}: holds above the COM in {}/{} cells, below it in {}/{}",
@@ -244,6 +248,12 @@ fn heights(a: &AtlasArgs, base: &AtlasBase) -> Result<Vec<f64>, InputError> {
 /// The map's title: the scene (whose grasp it maps, with the half width
 /// and the contact height varied) and the dynamic run's settings.
 fn title(a: &AtlasArgs, scene: &Scene) -> String {
+    if a.no_sim {
+        return format!(
+            "{}, its width and contact height varied: where the grasp carrying its weight is stable\ndynamic check: not run (--no-sim)",
+            scene.name
+        );
+    }
     format!(
         "{}, its width and contact height varied: where the grasp carrying its weight is stable\ndynamic check: kick ω₀ = {} rad/s, {} s, dt = {} s, {}",
         scene.name,
