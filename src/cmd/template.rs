@@ -51,7 +51,8 @@ pub(crate) const TEMPLATE: &str = r#"// A softgrasp scene file: JSON, with // co
       // phi0_deg [deg] in (0, 180): contact angle on the fingertip at
       // theta = 0; 90 is the fingertip's tip.
       "phi0_deg": 90.0,
-      // delta_r0 [mm] in (0, r): radial preload deformation; the grip.
+      // delta_r0 [mm] in [0, r): radial preload deformation; the grip
+      // (0 touches without force, which the command warns about).
       "delta_r0": 2.0,
       // delta_phi0_deg [deg] in (-180, 180): shear preload deformation.
       "delta_phi0_deg": 10.0

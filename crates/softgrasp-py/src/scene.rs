@@ -101,6 +101,31 @@ impl PyScene {
         Self::wrap(py, Scene::preset(name))
     }
 
+    /// Pickles the scene as its scene file: unpickling reads it back with
+    /// `Scene.from_json`, so a scene can go to multiprocessing workers.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let from_json = slf.get_type().getattr("from_json")?;
+        Ok((from_json, (slf.get().to_json()?,)))
+    }
+
+    /// Two scenes are equal when their scene files are.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<PyScene>()
+            .is_ok_and(|o| o.get().scene.spec == self.scene.spec)
+    }
+
+    /// A hash of the scene file, so that equal scenes hash alike (a Scene
+    /// is immutable).
+    fn __hash__(&self) -> u64 {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        serde_json::to_string(&self.scene.spec)
+            .unwrap_or_default()
+            .hash(&mut h);
+        h.finish()
+    }
+
     /// The scene as a scene file (JSON text), as it was given.
     fn to_json(&self) -> PyResult<String> {
         serde_json::to_string_pretty(&self.scene.spec)

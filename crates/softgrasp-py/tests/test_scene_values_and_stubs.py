@@ -59,3 +59,23 @@ def test_the_stubs_name_exactly_the_public_api():
     assert public == set(softgrasp.__all__)
     runtime = {n for n, _ in inspect.getmembers(softgrasp.Scene) if not n.startswith("_")}
     assert methods["Scene"] - {"__init__"} == runtime
+
+
+def test_a_scene_pickles_as_its_scene_file_and_compares_by_it():
+    import copy
+    import pickle
+    from concurrent.futures import ProcessPoolExecutor
+
+    scene = softgrasp.Scene.preset("ex2")
+    back = pickle.loads(pickle.dumps(scene))
+    assert back == scene and back is not scene
+    assert back.to_json() == scene.to_json()
+    assert copy.deepcopy(scene) == scene
+    assert scene != softgrasp.Scene.preset("ex1") and scene != "ex2"
+    assert hash(back) == hash(scene) and len({scene, back, softgrasp.Scene.preset("ex1")}) == 2
+    theta = np.linspace(-0.01, 0.01, 5)
+    # The way a parameter study hands scenes to worker processes.
+    with ProcessPoolExecutor(max_workers=2) as pool:
+        got = list(pool.map(softgrasp.Scene.stiffness, [scene, softgrasp.Scene.preset("ex1")]))
+    assert got == [scene.stiffness(), softgrasp.Scene.preset("ex1").stiffness()]
+    np.testing.assert_array_equal(back.moments(theta)["M"], scene.moments(theta)["M"])

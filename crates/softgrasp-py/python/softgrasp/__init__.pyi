@@ -31,9 +31,13 @@ class Scene:
     ``{"mass": kg, "height": mm, "width": mm, "polygon": [[x, y], ...] mm,
     "inertia": kg*mm^2}`` (height, width, polygon and inertia optional as in
     the file); each contact is ``{"l": mm, "h": mm, "phi0_deg": deg,
-    "delta_r0": mm, "delta_phi0_deg": deg, "face_deg": deg, "finger": {...},
-    "mu": ...}`` with face_deg, finger and mu optional. Values may be Python
-    or numpy numbers and lists or arrays.
+    "delta_r0": mm, "delta_phi0_deg": deg, "face_deg": deg, "face": edge
+    index, "finger": {...}, "mu": ...}`` with face_deg or face (one names
+    the face; a rectangle's faces are 0 right, 1 top, 2 left, 3 bottom, a
+    polygon's edge i runs from vertex i to i + 1), finger and mu optional,
+    and h optional where a polygon fixes it. Values may be Python or numpy
+    numbers and lists or arrays. A Scene pickles (as its scene file), so it
+    can be handed to multiprocessing.
     """
 
     def __init__(
