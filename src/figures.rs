@@ -24,8 +24,9 @@ use crate::chart::{
     Curve, Drawing, HEIGHT, LineChart, Markers, PALETTE, PlotError, RADIAL, SHEAR, Shape, WEIGHT,
     drawing_svg, fingertip_shapes, line_chart_svg, nice_scale, padded, pt, stacked_charts_svg,
 };
+use crate::number::sig;
 use crate::scene_world::{SceneOptions, build_world};
-use crate::simulate::{quasi_static_sweep, release};
+use crate::simulate::{ReleaseRun, quasi_static_sweep, release};
 use crate::units::{f, real, vec2_mm};
 use plotters::prelude::*;
 use rapier_softfinger::rapier::prelude::*;
@@ -397,8 +398,12 @@ pub struct ReleaseOptions {
 
 /// θ \[deg\] and the torque \[N·mm\] against t \[s\] after the object is
 /// released at θ = 0 with ω₀ (translation locked): the plugin's torque and
-/// M(θ(t)) of the model, with the valid range's ends as dashed lines.
-pub fn release_charts(scene: &Scene, opt: &ReleaseOptions) -> Result<[LineChart; 2], InputError> {
+/// M(θ(t)) of the model, with the valid range's ends as dashed lines; and
+/// the run they were drawn from.
+pub fn release_charts(
+    scene: &Scene,
+    opt: &ReleaseOptions,
+) -> Result<([LineChart; 2], ReleaseRun), InputError> {
     let run = release(scene, opt.omega0, opt.duration, opt.dt)?;
     let t = |f: &dyn Fn(&crate::simulate::ReleaseSample) -> Option<f64>| {
         run.series
@@ -415,6 +420,52 @@ pub fn release_charts(scene: &Scene, opt: &ReleaseOptions) -> Result<[LineChart;
         dashed: true,
         points: vec![(t0, theta.to_degrees()), (t1, theta.to_degrees())],
     };
+    // The swing fills the θ axis; the range's ends are drawn while they lie
+    // within three times its amplitude, and said otherwise, so that a swing
+    // of a tenth of a degree is not a flat line beside ends at ±6 deg.
+    let swing = padded(run.series.iter().map(|s| s.theta_deg));
+    let amplitude = swing.0.abs().max(swing.1.abs());
+    let (lo_deg, hi_deg) = (r.lo.theta.to_degrees(), r.hi.theta.to_degrees());
+    let ends_shown = lo_deg.abs().min(hi_deg.abs()) <= 3.0 * amplitude;
+    let (theta_range, theta_note) = if ends_shown {
+        (None, None)
+    } else {
+        (
+            Some(swing),
+            Some(format!(
+                "the valid range ({} .. {} deg) lies beyond this axis",
+                sig(lo_deg, 4),
+                sig(hi_deg, 4)
+            )),
+        )
+    };
+    // The torque axis shows the plugin's torque; the model's M(θ(t)) past
+    // the valid range (unbounded near a fingertip's base) is cut at it.
+    let measured = padded(run.series.iter().map(|s| s.torque_sim));
+    let model_beyond = run.series.iter().filter_map(|s| s.m_model).any(|m| {
+        m < measured.0 - (measured.1 - measured.0) || m > measured.1 + (measured.1 - measured.0)
+    });
+    let (torque_range, torque_note) = if model_beyond {
+        (
+            Some(measured),
+            Some(
+                "y cut to the plugin's torque: M(θ(t)) leaves it past the valid range".to_string(),
+            ),
+        )
+    } else {
+        (None, None)
+    };
+    let mut theta_curves = vec![Curve {
+        label: "θ, Rapier plugin".into(),
+        color: PALETTE[0],
+        width: 2,
+        dashed: false,
+        points: t(&|s| Some(s.theta_deg)),
+    }];
+    if ends_shown {
+        theta_curves.push(bound(r.lo.theta, "ends of the valid range"));
+        theta_curves.push(bound(r.hi.theta, ""));
+    }
     let theta = LineChart {
         title: format!(
             "{}: released with ω₀ = {} rad/s",
@@ -423,18 +474,10 @@ pub fn release_charts(scene: &Scene, opt: &ReleaseOptions) -> Result<[LineChart;
         ),
         x_desc: "t [s]".into(),
         y_desc: "θ [deg]".into(),
-        curves: vec![
-            Curve {
-                label: "θ, Rapier plugin".into(),
-                color: PALETTE[0],
-                width: 2,
-                dashed: false,
-                points: t(&|s| Some(s.theta_deg)),
-            },
-            bound(r.lo.theta, "ends of the valid range"),
-            bound(r.hi.theta, ""),
-        ],
+        curves: theta_curves,
         zero_line: true,
+        y_range: theta_range,
+        note: theta_note,
         ..LineChart::default()
     };
     let torque = LineChart {
@@ -458,14 +501,17 @@ pub fn release_charts(scene: &Scene, opt: &ReleaseOptions) -> Result<[LineChart;
             },
         ],
         zero_line: true,
+        y_range: torque_range,
+        note: torque_note,
         ..LineChart::default()
     };
-    Ok([theta, torque])
+    Ok(([theta, torque], run))
 }
 
-/// [`release_charts`] as one SVG, θ above the torque.
-pub fn release_svg(scene: &Scene, opt: &ReleaseOptions) -> Result<String, PlotError> {
-    stacked_charts_svg(&release_charts(scene, opt)?, HEIGHT)
+/// [`release_charts`] as one SVG, θ above the torque, with the run.
+pub fn release_svg(scene: &Scene, opt: &ReleaseOptions) -> Result<(String, ReleaseRun), PlotError> {
+    let (charts, run) = release_charts(scene, opt)?;
+    Ok((stacked_charts_svg(&charts, HEIGHT)?, run))
 }
 
 /// The drawing of a scene at θ = 0 (data only; see [`scene_svg`]).
@@ -594,6 +640,6 @@ pub fn figure(scene: &Scene, kind: FigureKind, opt: &MomentOptions) -> Result<St
         FigureKind::Moments => moments_svg(scene, opt),
         FigureKind::Forces => forces_svg(scene, &opt.range),
         FigureKind::Scene => scene_svg(scene),
-        FigureKind::Release => release_svg(scene, &opt.release),
+        FigureKind::Release => release_svg(scene, &opt.release).map(|(svg, _)| svg),
     }
 }

@@ -105,6 +105,22 @@ pub fn time_step(scene: &Scene, dt: f64) -> Vec<String> {
     }
 }
 
+/// Every warning of a release run with step `dt` \[s\] that swung over
+/// θ_min .. θ_max \[deg\] with the relative energy drift `drift`:
+/// [`time_step`], then [`release`].
+#[must_use]
+pub fn release_run(
+    scene: &Scene,
+    dt: f64,
+    theta_min_deg: f64,
+    theta_max_deg: f64,
+    drift: f64,
+) -> Vec<String> {
+    let mut out = time_step(scene, dt);
+    out.extend(release(scene.grasp(), theta_min_deg, theta_max_deg, drift));
+    out
+}
+
 /// A release that leaves the valid range, or whose energy drifts above
 /// [`ENERGY_DRIFT_LIMIT`].
 #[must_use]

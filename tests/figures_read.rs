@@ -575,3 +575,63 @@ fn an_atlas_without_its_dynamic_check_says_it_was_not_run() {
         "{t:?}"
     );
 }
+
+#[test]
+fn a_small_release_fills_its_theta_axis_and_a_wild_one_warns_and_cuts_the_model() {
+    // Example 1 released at 0.05 rad/s swings by about 0.012 deg, 200 times
+    // less than its valid range of +-2.35 deg: the axis shows the swing and
+    // says where the range is.
+    let (_, svg) = plot(
+        "ex1_release_small.svg",
+        &[
+            "--preset",
+            "ex1",
+            "--kind",
+            "release",
+            "--omega0",
+            "0.05",
+            "--duration",
+            "0.05",
+        ],
+    );
+    let t = texts(&svg);
+    assert!(
+        t.iter().any(|x| x
+            .2
+            .contains("valid range (-2.348 .. 2.348 deg) lies beyond this axis")),
+        "{t:?}"
+    );
+    // The upper chart's ticks step by thousandths of a degree (the lower
+    // one's torque of +-7 N*mm by whole N*mm).
+    let theta_ticks: Vec<f64> = t
+        .iter()
+        .filter_map(|x| x.2.parse::<f64>().ok())
+        .filter(|v| v.abs() < 0.1 && *v != 0.0)
+        .collect();
+    assert!(!theta_ticks.is_empty(), "ticks of hundredths of a degree");
+    // At 20 rad/s it swings to 4.6 deg: the command says so as `simulate`
+    // does, and the ends are drawn.
+    let p = tmp("ex1_release_wild.svg");
+    let out = softgrasp(&[
+        "plot",
+        "--preset",
+        "ex1",
+        "--kind",
+        "release",
+        "--omega0",
+        "20",
+        "--duration",
+        "0.1",
+        "--out",
+        p.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(err.contains("warning: the release reached theta"), "{err}");
+    assert!(err.contains("warning: energy drift"), "{err}");
+    let svg = std::fs::read_to_string(&p).unwrap();
+    assert!(
+        texts(&svg).iter().any(|x| x.2 == "ends of the valid range"),
+        "the ends are drawn when the swing reaches them"
+    );
+}

@@ -3,7 +3,9 @@
 
 use super::common::{RunArgs, SceneSource, check_figure_path, plot_error, write_figure};
 use crate::error::CliError;
-use crate::figures::{FigureKind, MomentOptions, RangeOptions, ReleaseOptions, figure};
+use crate::figures::{
+    FigureKind, MomentOptions, RangeOptions, ReleaseOptions, figure, release_svg,
+};
 use clap::Args;
 use softgrasp_model::InputError;
 use std::path::PathBuf;
@@ -113,7 +115,20 @@ pub(crate) fn run(a: &PlotArgs) -> Result<String, CliError> {
             dt: a.run.dt,
         },
     };
-    let svg = figure(&scene, a.kind, &opt).map_err(|e| plot_error(e, &a.out))?;
+    let svg = if a.kind == FigureKind::Release {
+        // The run drawn, with the warnings `simulate --mode release` gives it.
+        let (svg, run) = release_svg(&scene, &opt.release).map_err(|e| plot_error(e, &a.out))?;
+        crate::warnings::emit(&crate::warnings::release_run(
+            &scene,
+            opt.release.dt,
+            run.theta_min_deg,
+            run.theta_max_deg,
+            run.energy_drift_rel,
+        ));
+        svg
+    } else {
+        figure(&scene, a.kind, &opt).map_err(|e| plot_error(e, &a.out))?
+    };
     write_figure(&a.out, &svg)?;
     Ok(format!("wrote {}\n", a.out.display()))
 }

@@ -131,9 +131,9 @@ fn release(a: &SimulateArgs) -> Result<String, CliError> {
     }
     let scene = a.source.load()?;
     let run = simulate::release(&scene, omega0, duration, a.dt)?;
-    crate::warnings::emit(&crate::warnings::time_step(&scene, a.dt));
-    crate::warnings::emit(&crate::warnings::release(
-        scene.grasp(),
+    crate::warnings::emit(&crate::warnings::release_run(
+        &scene,
+        a.dt,
         run.theta_min_deg,
         run.theta_max_deg,
         run.energy_drift_rel,

@@ -57,14 +57,13 @@ pub fn sweep_warnings(scene: &Scene, thetas_deg: &[f64], dt: f64) -> Vec<String>
 /// energy drift above 1 %.
 #[must_use]
 pub fn release_warnings(scene: &Scene, run: &ReleaseRun, dt: f64) -> Vec<String> {
-    let mut out = softgrasp::warnings::time_step(scene, dt);
-    out.extend(softgrasp::warnings::release(
-        scene.grasp(),
+    softgrasp::warnings::release_run(
+        scene,
+        dt,
         run.theta_min_deg,
         run.theta_max_deg,
         run.energy_drift_rel,
-    ));
-    out
+    )
 }
 
 /// The warnings `softgrasp fit` prints for `fit`: a stiffness that looks
