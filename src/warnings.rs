@@ -4,7 +4,7 @@
 
 use crate::number::sig;
 use softgrasp_model::fit::StiffnessFit;
-use softgrasp_model::plausibility::scene_warnings;
+use softgrasp_model::plausibility::{angle_warning, scene_warnings};
 use softgrasp_model::{Grasp, Scene};
 
 /// Energy drift of a release run above this fraction is warned about.
@@ -30,6 +30,16 @@ pub fn fit(fit: &StiffnessFit) -> Vec<String> {
     fit.warnings()
         .iter()
         .map(|w| format!("warning: {}", w.line()))
+        .collect()
+}
+
+/// A gravity direction `deg` \[deg\] (given as `field`) that looks typed
+/// in radians (−1.5708 for −90 deg).
+#[must_use]
+pub fn gravity_direction(field: &str, deg: f64) -> Vec<String> {
+    angle_warning(field, deg)
+        .map(|w| format!("warning: {}", w.line()))
+        .into_iter()
         .collect()
 }
 

@@ -41,6 +41,10 @@ pub(crate) fn run(a: &BalanceArgs) -> Result<String, CliError> {
         direction_deg: a.gravity_deg,
     };
     let b = balanced(&scene, gravity)?;
+    crate::warnings::emit(&crate::warnings::gravity_direction(
+        "--gravity-deg",
+        a.gravity_deg,
+    ));
     let json = serde_json::to_string_pretty(&b.scene.spec).unwrap_or_default();
     write_file(&a.out, &format!("{json}\n"))?;
     let mut o = summary(&scene, &b);

@@ -1,7 +1,8 @@
 //! Warnings for input that is valid but looks like a mistake: a scene in
-//! metres, an angle in radians, a COM that is not the shape's centroid, a
-//! contact without preload or with a patch that hangs over its face's end,
-//! a fitted stiffness out of any soft material's range.
+//! metres, an angle in radians, a mass in grams, a stiffness in Pa, a COM
+//! that is not the shape's centroid, a contact without preload or with a
+//! patch that hangs over its face's end, a fitted stiffness out of any soft
+//! material's range.
 //!
 //! A warning never stops the model; it says which field, its value and why
 //! it looks wrong, so that a caller can print it (on standard error) and go on.
@@ -59,6 +60,20 @@ pub const COM_OFFSET_TOL: f64 = 1e-3;
 /// gives: from gels (~1e-3) to hard rubber (~10), with a decade of margin on
 /// each side. Data in metres instead of mm gives ~1e5 and more.
 pub const PLAUSIBLE_STIFFNESS: (f64, f64) = (1e-4, 1e2);
+/// The range \[kg\] of a grasped object's mass: a gram to a hundred
+/// kilograms. A mass typed in grams (300 for 0.3 kg) lies above it.
+pub const PLAUSIBLE_MASS_KG: (f64, f64) = (1e-3, 1e2);
+
+/// The warning for an angle `deg` \[deg\] in the field `field` that looks
+/// typed in radians (within [`RADIAN_LOOKALIKE_TOL`] of π/2, π/3, …, π).
+#[must_use]
+pub fn angle_warning(field: &str, deg: f64) -> Option<Warning> {
+    looks_like_radians(deg).map(|like| Warning {
+        field: field.to_string(),
+        value: deg,
+        why: format!("looks like an angle in radians ({like}); this field is in degrees"),
+    })
+}
 
 /// Whether `x` \[deg\] looks like an angle typed in radians: a small value
 /// within [`RADIAN_LOOKALIKE_TOL`] of a common radian angle.
@@ -85,7 +100,8 @@ fn looks_like_radians(x: f64) -> Option<&'static str> {
 ///
 /// Checked: every length (fingertip radius, h, |l| where ≠ 0, the object's
 /// extent) in [[`PLAUSIBLE_MIN_LENGTH_MM`], [`PLAUSIBLE_MAX_LENGTH_MM`]];
-/// `phi0_deg` and `delta_phi0_deg` near a radian value; the polygon's
+/// `phi0_deg` and `delta_phi0_deg` near a radian value; k_r and k_φ in
+/// [`PLAUSIBLE_STIFFNESS`]; the mass in [`PLAUSIBLE_MASS_KG`]; the polygon's
 /// centroid against the COM; δ_r(0) = 0 (no preload: the contact touches
 /// without force and the valid range ends at θ = 0); and each contact's
 /// patch, the flattened chord of half width a = √(2 r δ_r − δ_r²) about the
@@ -123,12 +139,20 @@ pub fn scene_warnings(scene: &Scene) -> Vec<Warning> {
             ("phi0_deg", c.phi0.to_degrees()),
             ("delta_phi0_deg", c.delta_phi0.to_degrees()),
         ] {
-            if let Some(like) = looks_like_radians(deg) {
+            out.extend(angle_warning(&at(name), deg));
+        }
+        let (lo, hi) = PLAUSIBLE_STIFFNESS;
+        for (name, k) in [
+            ("finger.k_r", c.fingertip.k_r),
+            ("finger.k_phi", c.fingertip.k_phi),
+        ] {
+            if !(lo..=hi).contains(&k) {
                 out.push(Warning {
                     field: at(name),
-                    value: deg,
+                    value: k,
                     why: format!(
-                        "looks like an angle in radians ({like}); this field is in degrees"
+                        "soft fingertips have {lo:e} to {hi:e} N/mm^2; a stiffness in Pa \
+                         (N/m^2) is 1e6 times its value in N/mm^2"
                     ),
                 });
             }
@@ -146,6 +170,18 @@ pub fn scene_warnings(scene: &Scene) -> Vec<Warning> {
     }
     if let Some(w) = centroid_warning(scene, extent) {
         out.push(w);
+    }
+    let (lo, hi) = PLAUSIBLE_MASS_KG;
+    let mass = scene.spec.object.mass;
+    if !(lo..=hi).contains(&mass) {
+        out.push(Warning {
+            field: "object.mass".to_string(),
+            value: mass,
+            why: format!(
+                "a grasped object is usually between {lo} kg and {hi} kg; the mass is in kg, \
+                 not g"
+            ),
+        });
     }
     out
 }

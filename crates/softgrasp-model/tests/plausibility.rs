@@ -1,7 +1,7 @@
 //! Valid scenes that look like mistakes get warnings naming the field, its
-//! value and why: a scene in metres, an angle in radians, a COM off the
-//! shape's centroid, no preload, a contact patch over a vertex. The paper's
-//! examples get none.
+//! value and why: a scene in metres, an angle in radians, a mass in grams,
+//! a stiffness in Pa, a COM off the shape's centroid, no preload, a contact
+//! patch over a vertex. The paper's examples get none.
 
 use softgrasp_model::plausibility::scene_warnings;
 use softgrasp_model::{PRESETS, Scene, Warning};
@@ -60,6 +60,48 @@ fn an_angle_typed_in_radians_is_flagged() {
     let typed: f64 = "1.5708".parse().unwrap();
     assert!((w[0].value - typed).abs() < 1e-12);
     assert!(w[0].why.contains("pi/2"), "{}", w[0]);
+}
+
+#[test]
+fn a_mass_in_grams_and_a_stiffness_in_pascal_are_flagged() {
+    let s = ex1_with(r#""mass": 0.3"#, r#""mass": 300"#);
+    let w = scene_warnings(&s);
+    assert_eq!(fields(&w), vec!["object.mass"], "{w:?}");
+    assert!(w[0].why.contains("not g"), "{}", w[0]);
+    // Just inside the bounds nothing is said: a 100 kg object, a gram.
+    for m in ["100", "0.001"] {
+        let w = scene_warnings(&ex1_with(r#""mass": 0.3"#, &format!(r#""mass": {m}"#)));
+        assert!(w.is_empty(), "{m}: {w:?}");
+    }
+    // k_r and k_phi of ex1 typed in Pa (N/m^2): 1e6 times N/mm^2.
+    let s = ex1_with(
+        r#""k_r": 0.377, "k_phi": 0.166"#,
+        r#""k_r": 377000, "k_phi": 166000"#,
+    );
+    let w = scene_warnings(&s);
+    assert_eq!(
+        fields(&w),
+        vec![
+            "contacts[0].finger.k_r",
+            "contacts[0].finger.k_phi",
+            "contacts[1].finger.k_r",
+            "contacts[1].finger.k_phi"
+        ],
+        "{w:?}"
+    );
+    assert!(w[0].why.contains("Pa"), "{}", w[0]);
+}
+
+#[test]
+fn a_gravity_direction_in_radians_is_flagged_and_minus_ninety_degrees_is_not() {
+    use softgrasp_model::plausibility::angle_warning;
+    // -pi/2 as a user types it, to four decimals.
+    let typed: f64 = "-1.5708".parse().unwrap();
+    let w = angle_warning("--gravity-deg", typed).expect("-pi/2 in radians");
+    assert_eq!(w.field, "--gravity-deg");
+    assert!(w.why.contains("pi/2"), "{w}");
+    assert!(angle_warning("--gravity-deg", -90.0).is_none());
+    assert!(angle_warning("--gravity-deg", 0.0).is_none());
 }
 
 #[test]

@@ -73,6 +73,13 @@ pub fn fit_warnings(fit: &softgrasp_model::fit::StiffnessFit) -> Vec<String> {
     softgrasp::warnings::fit(fit)
 }
 
+/// The warning `softgrasp balance` prints for a gravity direction
+/// `gravity_deg` \[deg\] that looks typed in radians.
+#[must_use]
+pub fn gravity_warnings(gravity_deg: f64) -> Vec<String> {
+    softgrasp::warnings::gravity_direction("gravity_deg", gravity_deg)
+}
+
 /// The summary `softgrasp simulate --mode release` prints as JSON.
 #[must_use]
 pub fn release_json(scene: &Scene, omega0: f64, dt: f64, run: &ReleaseRun) -> serde_json::Value {

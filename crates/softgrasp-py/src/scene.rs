@@ -263,6 +263,7 @@ impl PyScene {
         let balanced = py
             .detach(|| softgrasp_model::balance(&scene, gravity))
             .map_err(value_error)?;
+        warn_lines(py, &backend::gravity_warnings(gravity_deg))?;
         let residual = serde_json::to_value(balanced.residual)
             .map_err(|e| value_error(InputError::new("residual", "", e.to_string())))?;
         let out = PyDict::new(py);

@@ -93,3 +93,25 @@ def test_a_filter_that_turns_warnings_into_errors_raises():
         warnings.simplefilter("error")
         with pytest.raises(UserWarning, match="scene lengths are in mm"):
             softgrasp.Scene.from_json(METRES)
+
+
+def test_a_gravity_direction_in_radians_warns_as_balance_does(cli, tmp_path):
+    p = cli.run("balance", "--preset", "ex1", "--gravity-deg", "-1.5708", "--out", tmp_path / "b.json")
+    assert p.returncode == 0, p.stderr
+    want = [l[len("warning: ") :].replace("--gravity-deg", "gravity_deg") for l in p.stderr.splitlines() if l.startswith("warning: ")]
+    assert want and "radians" in want[0], p.stderr
+    _, got = caught(lambda: softgrasp.Scene.preset("ex1").balance(gravity_deg=-1.5708))
+    assert got == want
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        softgrasp.Scene.preset("ex1").balance()
+
+
+def test_a_mass_in_grams_warns_as_check_does(cli, tmp_path):
+    text = METRES.replace('"mass": 0.3', '"mass": 300')
+    path = tmp_path / "grams.json"
+    path.write_text(text)
+    want = cli_warnings(cli, "check", "--scene", path)
+    assert any(w.startswith("object.mass = 300") for w in want), want
+    _, got = caught(lambda: softgrasp.Scene.from_json(text))
+    assert got == want
