@@ -347,13 +347,14 @@ fn random_worlds_stay_finite_and_account_for_every_contact() {
 /// any dt, and the energy bounded. The energy of the cases where nothing but
 /// kicks puts any in (no kinematic or blinking finger; half the cases are
 /// made so) is followed and held to [`world::EnergyBound`]: never above its
-/// start, the contacts' elastic energy at the start, the kicks and Rapier's
-/// own gains, by more than a tenth of a joule.
+/// start, the contacts' elastic energy at the start, the preset shear of
+/// contacts that start later, the kicks and Rapier's own gains, by more than
+/// a tenth of a joule.
 ///
-/// In runs of 2000 cases (six seeds, about 1100 followed each), 0 to 2
-/// followed cases leave that bound (a late contact's preset shear, a shear
-/// switched on as its contact leaves deep penetration) and 1 to 6 keep
-/// growing into the second half of the run, by less. A stiff step that does
+/// In runs of 2000 cases (seeds 1 to 9, about 1100 followed each), 0 to 2
+/// followed cases leave that bound (where the law is not conservative, see
+/// [`world::EnergyBound`]), 6 in all, and 1 to 6 keep growing into the
+/// second half of the run, by less. A stiff step that does
 /// not hold spins to Rapier's cap and its kinetic energy to the soft load's
 /// budget lets 17 to 23 leave it, by up to 60 kJ (a fingertip disc spun
 /// past the cap, contacts out of deep penetration or past their base); one

@@ -465,24 +465,49 @@ pub(super) fn contact_energy(run: &Run) -> f64 {
         .sum()
 }
 
+/// The shear energy \[J\] (½ F_φ r_a δ_φ, as in [`contact_energy`]) of the
+/// contacts that started in the last step: a finger's preset shear
+/// (`initial_shear`) is put in when its contact starts.
+fn started_shear_energy(run: &Run) -> f64 {
+    run.soft
+        .events()
+        .iter()
+        .filter_map(|ev| match ev {
+            ContactEvent::Started { finger, object } => run
+                .soft
+                .reports()
+                .iter()
+                .find(|c| c.finger == *finger && c.object == *object),
+            ContactEvent::Ended { .. } => None,
+        })
+        .map(|c| 1e-3 * (0.5 * c.f_phi * c.delta_phi * c.r_a.max(0.0)).max(0.0))
+        .sum()
+}
+
 /// What bounds a followed case's energy (kinetic and gravity, [`energy`])
-/// after its start: E ≤ E₀ + U₀ + K + R + [`ENERGY_TOLERANCE`], with E₀ and
-/// U₀ the largest energy and contact elastic energy ([`contact_energy`]) over
-/// the start ([`START_STEPS`]), K what the kicks gave and R what the steps
+/// after its start: E ≤ E₀ + U₀ + S + K + R + [`ENERGY_TOLERANCE`], with E₀
+/// and U₀ the largest energy and contact elastic energy ([`contact_energy`])
+/// over the start ([`START_STEPS`]), S the shear energy the contacts that
+/// start later bring in ([`started_shear_energy`]: a finger's preset shear,
+/// `initial_shear`), K what the kicks gave and R what the steps
 /// without any soft contact gained (Rapier's own: its CCD stops a body at a
 /// wall's time of impact with its speed kept for the step, which lifts its
 /// energy by up to m g v dt, and its rigid contacts between objects).
 ///
 /// The soft contacts are elastic springs that a stiff step damps: all they
 /// can give the bodies is what they held at the start, and what a kick or a
-/// wall gives in between. The law is not exactly conservative (the shear of
-/// (14) depends on where the contact has rolled), and a contact that starts
-/// late brings its preset shear (`initial_shear`) in: what this leaves over
-/// is small, and counted by [`Coverage::energy_exceeded`].
+/// wall gives in between, or a new contact's preset shear. The law is not
+/// exactly conservative (the shear of (14) depends on where the contact has
+/// rolled, and a contact deep in an object keeps changing its shear state
+/// until it comes out): what this leaves over is small, and counted by
+/// [`Coverage::energy_exceeded`].
 #[derive(Clone, Copy, Debug)]
 pub(super) struct EnergyBound {
     start: f64,
     stored: f64,
+    /// The shear energy of the contacts that started after the start, when
+    /// they started.
+    brought: f64,
     rapier: f64,
     last: f64,
     /// Whether the last step reported a soft contact.
@@ -500,6 +525,7 @@ impl EnergyBound {
         Self {
             start: f64::MIN,
             stored: 0.0,
+            brought: 0.0,
             rapier: 0.0,
             last: 0.0,
             touched: true,
@@ -513,13 +539,21 @@ impl EnergyBound {
         if step < START_STEPS {
             self.start = self.start.max(e);
             self.stored = self.stored.max(contact_energy(run));
-        } else if !touched && !self.touched {
+        } else {
+            self.brought += started_shear_energy(run);
+        }
+        if step >= START_STEPS && !touched && !self.touched {
             self.rapier += (e - self.last - kick).max(0.0);
         }
         self.last = e;
         self.touched = touched;
         step < START_STEPS
-            || e <= self.start + self.stored + kicked + self.rapier + ENERGY_TOLERANCE
+            || e <= self.start
+                + self.stored
+                + self.brought
+                + kicked
+                + self.rapier
+                + ENERGY_TOLERANCE
     }
 }
 
