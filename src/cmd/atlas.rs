@@ -248,22 +248,23 @@ fn heights(a: &AtlasArgs, base: &AtlasBase) -> Result<Vec<f64>, InputError> {
 /// The map's title: the scene (whose grasp it maps, with the half width
 /// and the contact height varied) and the dynamic run's settings.
 fn title(a: &AtlasArgs, scene: &Scene) -> String {
-    if a.no_sim {
-        return format!(
-            "{}, its width and contact height varied: where the grasp carrying its weight is stable\ndynamic check: not run (--no-sim)",
-            scene.name
-        );
-    }
+    let dynamic = if a.no_sim {
+        "not run (--no-sim)".to_string()
+    } else {
+        format!(
+            "kick ω₀ = {} rad/s, {} s, dt = {} s, {}",
+            show(a.run.omega0),
+            show(a.run.duration),
+            show(a.run.dt),
+            if a.lock_translation {
+                "translation locked"
+            } else {
+                "object free under gravity"
+            }
+        )
+    };
     format!(
-        "{}, its width and contact height varied: where the grasp carrying its weight is stable\ndynamic check: kick ω₀ = {} rad/s, {} s, dt = {} s, {}",
-        scene.name,
-        show(a.run.omega0),
-        show(a.run.duration),
-        show(a.run.dt),
-        if a.lock_translation {
-            "translation locked"
-        } else {
-            "object free under gravity"
-        }
+        "{}, its width and contact height varied: where the grasp carrying its weight is stable\ndynamic check: {dynamic}",
+        scene.name
     )
 }
