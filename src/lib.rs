@@ -29,7 +29,6 @@ mod gripper;
 mod number;
 mod output;
 mod paper_report;
-pub mod scene_file;
 pub mod scene_world;
 pub mod simulate;
 mod sweep;

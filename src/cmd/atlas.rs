@@ -133,7 +133,7 @@ pub(crate) fn run(a: &AtlasArgs) -> Result<String, CliError> {
 /// The scene that gives the object and fingertip (example 1 by default).
 fn base_scene(a: &AtlasArgs) -> Result<Scene, InputError> {
     match (&a.scene, &a.preset) {
-        (Some(p), _) => crate::scene_file::load_scene_file(p),
+        (Some(p), _) => Scene::load(p),
         (None, Some(n)) => Scene::preset(n),
         (None, None) => Scene::preset("ex1"),
     }

@@ -5,7 +5,6 @@
 use crate::chart::{PlotError, svg_to_png};
 use crate::error::CliError;
 use crate::output::{write_bytes, write_file};
-use crate::scene_file::load_scene_file;
 use clap::{Args, ValueEnum};
 use softgrasp_model::{InputError, Scene};
 use std::path::{Path, PathBuf};
@@ -27,7 +26,7 @@ impl SceneSource {
     /// warnings for it on standard error.
     pub fn load(&self) -> Result<Scene, InputError> {
         let scene = match (&self.scene, &self.preset) {
-            (Some(p), _) => load_scene_file(p),
+            (Some(p), _) => Scene::load(p),
             (None, Some(n)) => Scene::preset(n),
             (None, None) => Err(InputError::new(
                 "--scene",

@@ -69,7 +69,7 @@ fn radius(a: &FitArgs) -> Result<f64, InputError> {
             "missing: give the fingertip radius r [mm] with --radius MM, or --scene FILE to take it from a scene",
         ));
     };
-    let scene = crate::scene_file::load_scene_file(path)?;
+    let scene = softgrasp_model::Scene::load(path)?;
     let radii: Vec<f64> = scene.contacts.iter().map(|c| c.fingertip.radius).collect();
     match radii.split_first() {
         Some((&r, rest)) if rest.iter().all(|&x| x == r) => Ok(r),

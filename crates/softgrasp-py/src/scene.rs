@@ -92,7 +92,7 @@ impl PyScene {
                 "must be JSON text or the path of a scene file",
             ))
         })?;
-        Self::wrap(py, softgrasp::scene_file::load_scene_file(&path))
+        Self::wrap(py, Scene::load(&path))
     }
 
     /// One of the paper's examples: "ex1", "ex2" or "ex3".

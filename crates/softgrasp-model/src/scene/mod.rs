@@ -2,6 +2,9 @@
 //! examples as presets.
 //!
 //! Units in a scene file: mm, N, kg, N/mm², degrees; inertia in kg·mm².
+//! A file read with [`Scene::load`] may carry `//` comments to the end of a
+//! line, as `softgrasp template` writes them; [`Scene::from_json`] takes
+//! plain JSON.
 //!
 //! ```json
 //! {
@@ -45,9 +48,11 @@
 //! scene within them gives finite numbers everywhere, and its mass and
 //! inertia stay normal numbers in the simulator's `f32` SI units.
 
+mod file;
 mod outline;
 mod validate;
 
+pub use file::strip_line_comments;
 pub use outline::uniform_inertia;
 
 use crate::contact::ContactSetup;
@@ -287,12 +292,10 @@ impl Scene {
         Self::from_spec(spec)
     }
 
-    /// Reads, parses and validates a scene file.
+    /// Reads, parses and validates a scene file: JSON with `//` line
+    /// comments (see [`strip_line_comments`]), as the command reads it.
     pub fn load(path: &Path) -> Result<Self, InputError> {
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            InputError::new("--scene", path.display(), format!("cannot be read: {e}"))
-        })?;
-        Self::from_json(&text)
+        file::load(path)
     }
 
     /// One of the [`PRESETS`] by name (`ex1`, `ex2`, `ex3`).

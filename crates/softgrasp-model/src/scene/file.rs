@@ -1,12 +1,13 @@
-//! Scene files as the command reads them: JSON with `//` line comments.
+//! Scene files as they are read: JSON with `//` line comments.
 
-use softgrasp_model::{InputError, Scene};
+use super::Scene;
+use crate::error::InputError;
 use std::path::Path;
 
 /// Reads a scene file: JSON in which `//` starts a comment that runs to the
 /// end of its line (outside strings), as `softgrasp template` writes it.
 /// A file with nothing but whitespace and comments says it is empty.
-pub fn load_scene_file(path: &Path) -> Result<Scene, InputError> {
+pub(super) fn load(path: &Path) -> Result<Scene, InputError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| InputError::new("--scene", path.display(), format!("cannot be read: {e}")))?;
     let json = strip_line_comments(&text);
@@ -60,4 +61,28 @@ pub fn strip_line_comments(text: &str) -> String {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn comments_go_and_strings_and_positions_stay() {
+        let text = "{\n  // a comment \"with a quote\n  \"name\": \"a // b\" // trailing\n}\n";
+        let json = strip_line_comments(text);
+        assert_eq!(json.len(), text.len(), "positions are kept");
+        let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+        assert_eq!(v["name"], "a // b");
+    }
+
+    #[test]
+    fn a_file_of_comments_only_says_it_is_empty() {
+        let p = std::env::temp_dir().join(format!("softgrasp-empty-{}.json", std::process::id()));
+        std::fs::write(&p, "// nothing but a comment\n\n").unwrap();
+        let e = Scene::load(&p).unwrap_err();
+        std::fs::remove_file(&p).unwrap();
+        assert_eq!(e.field, "--scene");
+        assert!(e.allowed.starts_with("is empty"), "{e}");
+    }
 }
